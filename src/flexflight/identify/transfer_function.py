@@ -18,8 +18,13 @@ fit at each delay of a grid. The accuracy measures are those of the note's §2.5
 gradient of the weighted errors, ``H = (20/n_ω) Σ Dᵀ W D`` (the Gauss–Newton Hessian of J, here
 ``JᵣᵀJᵣ`` of the weighted residual Jacobian), the Cramér–Rao bound ``CR_i = sqrt((H⁻¹)_ii)`` and
 the insensitivity ``I_i = 1/sqrt(H_ii)``, both also in % of |θ_i|. Parameters with CR% > 20 or
-I% > 10 (the note's guidelines) are listed as candidates to drop, the most insensitive first.
+I% > 10 (the note's guidelines) are listed as candidates to drop in the note's order: those with
+I% > 10, the most insensitive first, then the rest by decreasing CR%.
 Guideline: J <= 100 acceptable, J <= 50 nearly indistinguishable from the data.
+
+The point selection (:func:`fit_points`), the weighted errors (:func:`cifer_residuals`) and the
+accuracy measures (:func:`parameter_accuracy`) are shared with the state-space fit
+(:mod:`flexflight.identify.state_space_fit`).
 
 These bounds assume unit-variance weighted residuals (J ≈ 2 n_ω); for a fit with a smaller J
 they are conservative.
@@ -96,7 +101,8 @@ class TransferFunctionFit:
     coherence
         γ² at ``frequencies`` [-].
     drop_candidates
-        Names of parameters with CR% > 20 or I% > 10, largest insensitivity first.
+        Names of parameters with CR% > 20 or I% > 10 in the order of
+        :attr:`ParameterAccuracy.drop_candidates`.
     factors
         Gain, zeros and poles in [ζ, ω] / (1/T) shorthand, with the delay.
     """
@@ -140,17 +146,11 @@ class TransferFunctionFit:
             else "poor (J > 100): revise the model order or frequency range"
         )
         text = f"{self.output}/{self.input}: J = {self.cost:.3g}, {quality}."
-        if not self.drop_candidates:
-            return text + " All parameters have CR% <= 20 and I% <= 10."
-        percents = zip(self.cramer_rao_percent, self.insensitivity_percent, strict=True)
-        table = dict(zip(self.parameter_names, percents, strict=True))
-        flagged = ", ".join(
-            f"{name} (CR {table[name][0]:.3g} %, I {table[name][1]:.3g} %)"
-            for name in self.drop_candidates
-        )
-        return (
-            text + f" Candidates to drop, most insensitive first: {flagged}; drop one at a time "
-            "and re-fit (note §2.5)."
+        return text + drop_guidance(
+            self.parameter_names,
+            self.cramer_rao_percent,
+            self.insensitivity_percent,
+            self.drop_candidates,
         )
 
     def to_dict(self) -> dict[str, Any]:
@@ -181,6 +181,26 @@ class TransferFunctionFit:
         }
 
 
+def drop_guidance(
+    names: Sequence[str],
+    cramer_rao_percent: FloatArray,
+    insensitivity_percent: FloatArray,
+    drop_candidates: Sequence[str],
+) -> str:
+    """The sentence of a fit's guidance on the parameters that could be dropped (note §2.5)."""
+    if not drop_candidates:
+        return " All parameters have CR% <= 20 and I% <= 10."
+    percents = zip(cramer_rao_percent, insensitivity_percent, strict=True)
+    table = dict(zip(names, percents, strict=True))
+    flagged = ", ".join(
+        f"{name} (CR {table[name][0]:.3g} %, I {table[name][1]:.3g} %)" for name in drop_candidates
+    )
+    return (
+        f" Candidates to drop (insensitive first, then by CR): {flagged}; drop one at a time "
+        "and re-fit (note §2.5)."
+    )
+
+
 def average_cost(fits: Sequence[TransferFunctionFit]) -> float:
     """``J_ave = Σ_l J_l / n_TF`` over several fitted pairs (note §2.4)."""
     if not fits:
@@ -188,21 +208,47 @@ def average_cost(fits: Sequence[TransferFunctionFit]) -> float:
     return float(np.mean([fit.cost for fit in fits]))
 
 
-def _fit_points(
+def fit_points(
     frf: EstimatedFrequencyResponse,
     output: str,
     input: str,
     frequency_range: tuple[float, float],
     n_points: int | None,
+    coherence_threshold: float = 0.0,
 ) -> tuple[FloatArray, ComplexArray, FloatArray]:
-    """Measured response and coherence at the fit frequencies (near log-spaced if n_points)."""
+    """Measured response and coherence at the fit frequencies of one pair.
+
+    Parameters
+    ----------
+    frf
+        Estimated frequency responses.
+    output, input
+        The pair.
+    frequency_range
+        ``(ω_min, ω_max)`` [rad/s].
+    n_points
+        The resolved points in the range nearest to ``n_points`` log-spaced frequencies
+        (fewer where the data are sparser); ``None``: every resolved point in the range.
+    coherence_threshold
+        Points with γ² below it [-] are left out before the selection.
+
+    Returns
+    -------
+    tuple
+        ω [rad/s], the measured response and γ² [-] at the chosen points, each (n_ω,).
+    """
     pair = frf.pair(output, input)
     coherence = frf.pair_coherence(output, input)
     omega = frf.frequencies
-    keep = (omega >= frequency_range[0]) & (omega <= frequency_range[1]) & np.isfinite(pair)
+    with np.errstate(invalid="ignore"):
+        coherent = coherence >= coherence_threshold
+    keep = (
+        (omega >= frequency_range[0]) & (omega <= frequency_range[1]) & np.isfinite(pair) & coherent
+    )
     if np.count_nonzero(keep) < 2:
         raise IdentificationError(
-            f"{output}/{input}: fewer than 2 resolved points in {frequency_range} rad/s"
+            f"{output}/{input}: fewer than 2 resolved points with coherence >= "
+            f"{coherence_threshold} in {frequency_range} rad/s"
         )
     omega, pair, coherence = omega[keep], pair[keep], coherence[keep]
     if n_points is None:
@@ -210,6 +256,102 @@ def _fit_points(
     targets = np.log(np.geomspace(omega[0], omega[-1], n_points))
     chosen = np.unique(np.argmin(np.abs(np.log(omega)[:, None] - targets), axis=0))
     return omega[chosen], pair[chosen], coherence[chosen]
+
+
+def cifer_residuals(
+    model: NDArray[Any], measured: ComplexArray, coherence: FloatArray
+) -> FloatArray:
+    """Weighted errors of one pair whose squares sum to the CIFER cost J_l (note §2.4).
+
+    Parameters
+    ----------
+    model
+        Model response T(jω_k), shape (..., n_ω) (a leading batch axis is kept).
+    measured
+        Measured response T̂(jω_k), shape (n_ω,).
+    coherence
+        γ² at the points [-], shape (n_ω,).
+
+    Returns
+    -------
+    FloatArray
+        ``sqrt(20 W_γ/n_ω) [sqrt(W_g) Δ|T|_dB, sqrt(W_p) Δ∠T_deg]``, shape (..., 2 n_ω); the
+        errors are those of the ratio ``T/T̂`` (its dB magnitude and its phase in (−180°, 180°]),
+        so the phase error needs no unwrapping.
+    """
+    scale = np.sqrt(20.0 / measured.size * coherence_weight(coherence))
+    ratio = np.asarray(model) / measured
+    magnitude = 20.0 * np.log10(np.maximum(np.abs(ratio), 1e-300))
+    phase = np.degrees(np.angle(ratio))
+    return np.concatenate(
+        [
+            scale * np.sqrt(MAGNITUDE_WEIGHT) * magnitude,
+            scale * np.sqrt(PHASE_WEIGHT) * phase,
+        ],
+        axis=-1,
+    )
+
+
+@dataclass(frozen=True)
+class ParameterAccuracy:
+    """Cramér–Rao bounds and insensitivities of a CIFER-cost fit (note §2.5).
+
+    Parameters
+    ----------
+    cramer_rao, insensitivity
+        CR_i and I_i [units of θ_i], shape (n_θ,).
+    cramer_rao_percent, insensitivity_percent
+        ``100 CR_i/|θ_i|`` and ``100 I_i/|θ_i|`` [%] (inf where θ_i = 0).
+    correlation
+        Correlation matrix of the estimates from ``H⁻¹`` [-], shape (n_θ, n_θ).
+    drop_candidates
+        Indices of the parameters with CR% > 20 or I% > 10: those with I% > 10 first, the
+        most insensitive first, then the rest by decreasing CR% (the note's order).
+    """
+
+    cramer_rao: FloatArray
+    cramer_rao_percent: FloatArray
+    insensitivity: FloatArray
+    insensitivity_percent: FloatArray
+    correlation: FloatArray
+    drop_candidates: tuple[int, ...]
+
+
+def parameter_accuracy(jacobian: FloatArray, theta: FloatArray) -> ParameterAccuracy:
+    """Accuracy measures from the Jacobian of the weighted errors (``H = JᵣᵀJᵣ``).
+
+    Parameters
+    ----------
+    jacobian
+        ∂r/∂θ of the weighted errors of :func:`cifer_residuals`, shape (n_r, n_θ).
+    theta
+        The estimate θ, shape (n_θ,).
+    """
+    hessian = jacobian.T @ jacobian
+    covariance = np.linalg.pinv(hessian)
+    variance = np.abs(np.diag(covariance))
+    cramer_rao = np.sqrt(variance)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        insensitivity = 1.0 / np.sqrt(np.diag(hessian))
+        magnitude = np.abs(theta)
+        cr_percent = np.where(magnitude > 0, 100.0 * cramer_rao / magnitude, np.inf)
+        i_percent = np.where(magnitude > 0, 100.0 * insensitivity / magnitude, np.inf)
+        correlation = covariance / np.sqrt(np.outer(variance, variance))
+    correlation = np.where(np.isfinite(correlation), correlation, 0.0)
+    insensitive = i_percent > INSENSITIVITY_LIMIT
+    flagged = insensitive | (cr_percent > CRAMER_RAO_LIMIT)
+    order = sorted(
+        (int(i) for i in np.flatnonzero(flagged)),
+        key=lambda i: (not insensitive[i], -(i_percent[i] if insensitive[i] else cr_percent[i])),
+    )
+    return ParameterAccuracy(
+        cramer_rao=cramer_rao,
+        cramer_rao_percent=cr_percent,
+        insensitivity=insensitivity,
+        insensitivity_percent=i_percent,
+        correlation=correlation,
+        drop_candidates=tuple(order),
+    )
 
 
 def _linear_start(
@@ -274,20 +416,15 @@ def fit_transfer_function(
     m, n = numerator_order, denominator_order
     if not (0 <= m <= n and n >= 1):
         raise ValueError(f"need 0 <= numerator_order <= denominator_order, >= 1; got {m}, {n}")
-    omega, measured, coherence = _fit_points(frf, output, input, frequency_range, n_points)
+    omega, measured, coherence = fit_points(frf, output, input, frequency_range, n_points)
     s = np.asarray(1j * omega, dtype=np.complex128)
-    scale = np.sqrt(20.0 / omega.size * coherence_weight(coherence))
-    weights = np.sqrt([MAGNITUDE_WEIGHT, PHASE_WEIGHT])
 
     def residuals(theta: FloatArray) -> FloatArray:
         delay = theta[-1] if fit_delay else 0.0
         model = np.polyval(theta[: m + 1], s) / np.polyval(
             np.concatenate([[1.0], theta[m + 1 : m + 1 + n]]), s
         )
-        ratio = model * np.exp(-delay * s) / measured
-        magnitude = 20.0 * np.log10(np.maximum(np.abs(ratio), 1e-300))
-        phase = np.degrees(np.angle(ratio))
-        return np.concatenate([scale * weights[0] * magnitude, scale * weights[1] * phase])
+        return cifer_residuals(model * np.exp(-delay * s), measured, coherence)
 
     n_theta = m + 1 + n + int(fit_delay)
     if initial is not None:
@@ -318,21 +455,12 @@ def fit_transfer_function(
         max_nfev=2000 * n_theta,
     )
     theta = solution.x
-    jacobian = solution.jac
-    hessian = jacobian.T @ jacobian
-    cramer_rao = np.sqrt(np.abs(np.diag(np.linalg.pinv(hessian))))
-    with np.errstate(divide="ignore"):
-        insensitivity = 1.0 / np.sqrt(np.diag(hessian))
-        magnitude = np.abs(theta)
-        cr_percent = np.where(magnitude > 0, 100.0 * cramer_rao / magnitude, np.inf)
-        i_percent = np.where(magnitude > 0, 100.0 * insensitivity / magnitude, np.inf)
+    accuracy = parameter_accuracy(solution.jac, theta)
     names = (
         tuple(f"b{i}" for i in range(m, -1, -1))
         + tuple(f"a{i}" for i in range(n - 1, -1, -1))
         + (("tau",) if fit_delay else ())
     )
-    flagged = (cr_percent > CRAMER_RAO_LIMIT) | (i_percent > INSENSITIVITY_LIMIT)
-    order = sorted(np.flatnonzero(flagged), key=lambda i: (-i_percent[i], -cr_percent[i]))
     numerator = np.array(theta[: m + 1])
     denominator = np.concatenate([[1.0], theta[m + 1 : m + 1 + n]])
     delay = float(theta[-1]) if fit_delay else 0.0
@@ -356,14 +484,14 @@ def fit_transfer_function(
         delay=delay,
         parameter_names=names,
         parameters=np.array(theta),
-        cramer_rao=cramer_rao,
-        cramer_rao_percent=cr_percent,
-        insensitivity=insensitivity,
-        insensitivity_percent=i_percent,
+        cramer_rao=accuracy.cramer_rao,
+        cramer_rao_percent=accuracy.cramer_rao_percent,
+        insensitivity=accuracy.insensitivity,
+        insensitivity_percent=accuracy.insensitivity_percent,
         cost=float(np.sum(solution.fun**2)),
         frequencies=omega,
         measured=measured,
         coherence=coherence,
-        drop_candidates=tuple(names[i] for i in order),
+        drop_candidates=tuple(names[i] for i in accuracy.drop_candidates),
         factors=factors,
     )
