@@ -123,6 +123,11 @@ def compiled_parameters(p: Parameters) -> CompiledParameters:
         C-contiguous float64 / int64 arrays and Python scalars, with the same
         array ranks for every aircraft (numba compiles one specialization).
     """
+    if p.matrix.ndim != 2:
+        raise ModelError(
+            f"the compiled kernel takes one coefficient matrix; got a batch of shape "
+            f"{p.matrix.shape} (use the numpy kernel for batched derivatives)"
+        )
     variables = {"alpha": 0, "beta": 1, "mach": 2}
     n_tables = len(p.tables)
     max_dim = max([len(part.variables) for part in p.tables], default=1)

@@ -17,7 +17,10 @@ forces ``Q_i = q̄ S L_Q CQ_i``; modal equations
 (a 2×2 linear system per batch element), using the body-axis kinematic
 acceleration with the wind frozen over the instant.
 
-Every function is batch (leading axes ``...``) and complex-step safe.
+Every function is batch (leading axes ``...``) and complex-step safe. The coefficient
+matrix may itself carry a batch axis (``Parameters.with_matrix``, shape
+``[b, rows, features]``) that broadcasts against the last state batch axis: one call then
+evaluates ``b`` aircraft that differ only in their aerodynamic derivatives.
 """
 
 from __future__ import annotations
@@ -142,7 +145,7 @@ def coefficients(
         ],
         axis=-1,
     )
-    rows = features @ p.matrix.T
+    rows = _apply(p.matrix, features)
     for part in p.tables:
         query = [
             {"alpha": air.alpha, "beta": air.beta, "mach": air.mach}[v] for v in part.variables
@@ -153,6 +156,15 @@ def coefficients(
     return result
 
 
+def _apply(matrix: Array, vector: Array) -> Array:
+    """``matrix · vector`` over the last axis: [rows, n] or a batch [b, rows, n] of matrices."""
+    if matrix.ndim == 2:
+        product: Array = vector @ matrix.T
+        return product
+    batched: Array = (matrix @ vector[..., None])[..., 0]
+    return batched
+
+
 def loads(rows: Array, air: AirData, p: Parameters, eta_columns: Array) -> Loads:
     """Loads of coefficient rows (linear in ``rows``); solves quasi-static modes."""
     qbar_s = air.qbar * p.area
@@ -161,12 +173,12 @@ def loads(rows: Array, air: AirData, p: Parameters, eta_columns: Array) -> Loads
     eta_qs = np.zeros((*rows.shape[:-1], qs.size), dtype=rows.dtype)
     if qs.size:
         stiffness = np.diag(p.generalized_mass[qs] * p.omega[qs] ** 2)
-        aero_stiffness = p.matrix[6:][qs][:, eta_columns[qs]]
+        aero_stiffness = p.matrix[..., 6 + qs[:, None], eta_columns[qs][None, :]]
         scale = (qbar_s * p.force_length)[..., None, None]
         system = stiffness - scale * aero_stiffness
         rhs = scale[..., 0] * generalized_coefficients[..., qs]
         eta_qs = np.linalg.solve(system, rhs[..., None])[..., 0]
-        rows = rows + eta_qs @ p.matrix[:, eta_columns[qs]].T
+        rows = rows + _apply(p.matrix[..., eta_columns[qs]], eta_qs)
     force_rows = rows[..., 0:3]
     moment_rows = rows[..., 3:6]
     if p.stability_axes:
@@ -263,8 +275,8 @@ def _with_implicit_rates(
 ) -> Loads:
     """Add the α̇ and β̇ terms, solving them from the accelerations they cause."""
     inv_speed = (1.0 / air.speed)[..., None]
-    unit_alpha = loads(p.matrix[:, 4] * inv_speed, air, p, eta_columns)
-    unit_beta = loads(p.matrix[:, 5] * inv_speed, air, p, eta_columns)
+    unit_alpha = loads(p.matrix[..., 4] * inv_speed, air, p, eta_columns)
+    unit_beta = loads(p.matrix[..., 5] * inv_speed, air, p, eta_columns)
     accel0 = translational_acceleration(
         velocity_b, omega_b, base.force_b + thrust_force, p.mass, gravity_b
     )

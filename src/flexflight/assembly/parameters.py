@@ -7,12 +7,13 @@ does no bookkeeping.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
 
 from flexflight.assembly.options import ModeSelection, ModeTreatment
+from flexflight.errors import ModelError
 from flexflight.model.aircraft import (
     BODY_ROWS,
     STABILITY_ROWS,
@@ -44,7 +45,8 @@ class Parameters:
     Rows of ``matrix``: the six aerodynamic coefficients in ``axes`` followed
     by one generalized-force coefficient per active (not off) mode. Columns:
     ``LEADING_FEATURES``, controls, η of the active modes, η̇ of the active
-    modes (rate columns already carry their reference length [m]).
+    modes (rate columns already carry their reference length [m]). ``matrix``
+    may be a batch ``[b, rows, features]`` (see :meth:`with_matrix`).
     """
 
     mass: float
@@ -83,6 +85,31 @@ class Parameters:
         """Number of engines."""
         return int(self.engine_thrust.size)
 
+    def with_matrix(self, matrix: FloatArray) -> Parameters:
+        """The same parameters with another coefficient matrix.
+
+        Parameters
+        ----------
+        matrix
+            Coefficients in the layout of :attr:`matrix`, shape ``(rows, features)`` or a
+            batch ``(b, rows, features)``; a batch broadcasts against the last state batch
+            axis of :func:`~flexflight.assembly.kernel.evaluate` (state batch ``(b, n_x)``
+            or ``(n_t, b, n_x)``). The compiled kernel takes 2-D matrices only.
+        """
+        values = np.asarray(matrix)
+        expected = self.matrix.shape[-2:]
+        if values.ndim not in (2, 3) or values.shape[-2:] != expected:
+            raise ModelError(
+                f"coefficient matrix has shape {values.shape}, expected {expected} "
+                f"or (batch, *{expected})"
+            )
+        implicit = [LEADING_FEATURES.index("alpha_dot"), LEADING_FEATURES.index("beta_dot")]
+        return replace(
+            self,
+            matrix=values,
+            has_implicit_rates=bool(np.any(values[..., implicit] != 0.0)),
+        )
+
     @property
     def eta_columns(self) -> slice:
         """Columns of η of the active modes in ``matrix``."""
@@ -102,6 +129,18 @@ def active_modes(aircraft: Aircraft, modes: ModeSelection) -> tuple[str, ...]:
     return tuple(m for m in aircraft.mode_names if modes.treatment(m) is not ModeTreatment.OFF)
 
 
+def feature_names(aircraft: Aircraft, modes: ModeSelection) -> tuple[str, ...]:
+    """Names of the columns of :attr:`Parameters.matrix` (model features, see
+    :mod:`flexflight.model.aircraft`)."""
+    active = active_modes(aircraft, modes)
+    return (
+        LEADING_FEATURES
+        + tuple(f"control:{c.name}" for c in aircraft.controls)
+        + tuple(f"eta:{m}" for m in active)
+        + tuple(f"eta_dot:{m}" for m in active)
+    )
+
+
 def build_parameters(
     aircraft: Aircraft,
     mass_case: str | None,
@@ -111,12 +150,7 @@ def build_parameters(
     """Assemble the numeric parameters of one system."""
     case = aircraft.mass_case(mass_case)
     active = active_modes(aircraft, modes)
-    features = (
-        LEADING_FEATURES
-        + tuple(f"control:{c.name}" for c in aircraft.controls)
-        + tuple(f"eta:{m}" for m in active)
-        + tuple(f"eta_dot:{m}" for m in active)
-    )
+    features = feature_names(aircraft, modes)
     rows = [_project(aircraft.aero.coefficients, features)]
     modes_by_name = {}
     if aircraft.elastic is not None:
