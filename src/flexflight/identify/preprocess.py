@@ -1,18 +1,18 @@
-"""Preprocessing of flight data: resample, detrend, filter, segment, concatenate, compatibility.
+"""Preprocessing of flight data: resample, detrend, filter, segment, concatenate.
 
 Concatenation for frequency-response estimation (note §2.1, CIFER practice): each maneuver is
 detrended on its own (mean and linear drift) before records are joined, so the joins carry no
-steps that would leak into the spectra; the maneuvers should start and end near trim.
+steps that would leak into the spectra; the maneuvers should start and end near trim. The data
+compatibility check (flight-path reconstruction) is in :mod:`flexflight.identify.compatibility`.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy import optimize, signal
+from scipy import signal
 
 from flexflight.errors import IdentificationError
 from flexflight.model.flight_data import FlightData
@@ -106,92 +106,3 @@ def concatenate(segments: Sequence[FlightData], detrend_each: bool = True) -> Fl
     times = segments[0].times[0] + dt * np.arange(n)
     channels = {c: np.concatenate([p.channels[c] for p in parts]) for c in names}
     return _replace(segments[0], times, channels, f"concatenated {len(parts)} records")
-
-
-@dataclass(frozen=True)
-class CompatibilityResult:
-    """Kinematic consistency of rates and attitudes.
-
-    Parameters
-    ----------
-    biases
-        Estimated constant biases of p, q, r [rad/s] (measured = true + bias).
-    initial_attitude
-        Estimated φ(0), θ(0) [rad].
-    reconstructed_phi, reconstructed_theta
-        Attitudes integrated from the bias-corrected rates [rad].
-    residual_rms
-        RMS of measured minus reconstructed φ and θ [rad], before and after bias correction.
-    """
-
-    biases: FloatArray
-    initial_attitude: FloatArray
-    reconstructed_phi: FloatArray
-    reconstructed_theta: FloatArray
-    residual_rms: dict[str, float]
-
-
-def euler_attitudes(
-    times: FloatArray,
-    p: FloatArray,
-    q: FloatArray,
-    r: FloatArray,
-    phi0: float,
-    theta0: float,
-) -> tuple[FloatArray, FloatArray]:
-    """Integrate φ̇ = p + (q sinφ + r cosφ) tanθ, θ̇ = q cosφ − r sinφ (Heun, per sample).
-
-    Rates in rad/s, sampled at ``times`` [s]; returns φ, θ [rad].
-    """
-
-    def rate(k: int, phi: float, theta: float) -> tuple[float, float]:
-        return (
-            p[k] + (q[k] * np.sin(phi) + r[k] * np.cos(phi)) * np.tan(theta),
-            q[k] * np.cos(phi) - r[k] * np.sin(phi),
-        )
-
-    phi, theta = np.empty(times.size), np.empty(times.size)
-    phi[0], theta[0] = phi0, theta0
-    for k in range(times.size - 1):
-        h = times[k + 1] - times[k]
-        d1 = rate(k, phi[k], theta[k])
-        d2 = rate(k + 1, phi[k] + h * d1[0], theta[k] + h * d1[1])
-        phi[k + 1] = phi[k] + 0.5 * h * (d1[0] + d2[0])
-        theta[k + 1] = theta[k] + 0.5 * h * (d1[1] + d2[1])
-    return phi, theta
-
-
-def compatibility_check(
-    data: FlightData,
-    p: str = "p",
-    q: str = "q",
-    r: str = "r",
-    phi: str = "phi",
-    theta: str = "theta",
-) -> CompatibilityResult:
-    """Estimate constant rate biases so that the integrated Euler kinematics match φ and θ.
-
-    Least squares (``scipy.optimize.least_squares``) over the three biases and the initial
-    attitude, minimising the φ and θ residuals (flight-path reconstruction in the spirit of
-    SIDPAC ``compat.m``, note §1a; Klein & Morelli 2006 ch. 10).
-    """
-    t = data.times
-    rates = [data.channel(n) for n in (p, q, r)]
-    measured = np.concatenate([data.channel(phi), data.channel(theta)])
-
-    def residual(x: FloatArray) -> FloatArray:
-        corrected = [rates[i] - x[i] for i in range(3)]
-        return np.concatenate(euler_attitudes(t, *corrected, x[3], x[4])) - measured
-
-    start = np.array([0.0, 0.0, 0.0, data.channel(phi)[0], data.channel(theta)[0]])
-    before = float(np.sqrt(np.mean(residual(start) ** 2)))
-    solution = optimize.least_squares(residual, start, x_scale=[1e-3, 1e-3, 1e-3, 1e-2, 1e-2])
-    x = solution.x
-    phi_r, theta_r = euler_attitudes(t, *(rates[i] - x[i] for i in range(3)), x[3], x[4])
-    return CompatibilityResult(
-        biases=x[:3],
-        initial_attitude=x[3:],
-        reconstructed_phi=phi_r,
-        reconstructed_theta=theta_r,
-        residual_rms={"before": before, "after": float(np.sqrt(np.mean(solution.fun**2)))},
-    )

@@ -1,4 +1,4 @@
-"""Preprocessing: resample, detrend, low-pass, segment/concatenate and the compatibility check."""
+"""Preprocessing: resample, detrend, low-pass, segment/concatenate."""
 
 from __future__ import annotations
 
@@ -6,10 +6,8 @@ import numpy as np
 import pytest
 
 from flexflight.identify.preprocess import (
-    compatibility_check,
     concatenate,
     detrend,
-    euler_attitudes,
     lowpass,
     resample,
     segment,
@@ -46,16 +44,3 @@ def test_segment_and_concatenate() -> None:
     joined = concatenate([part, part])
     assert joined.times.size == 2 * part.times.size
     assert np.max(np.abs(joined.channel("x"))) < 1e-12  # each record detrended
-
-
-def test_compatibility_check_recovers_injected_rate_bias() -> None:
-    """True attitudes from a known rate history; p, q, r measured with constant biases."""
-    p_true = 0.2 * np.sin(0.8 * TIMES)
-    q_true = 0.05 * np.cos(0.5 * TIMES)
-    r_true = 0.03 * np.sin(0.3 * TIMES)
-    phi, theta = euler_attitudes(TIMES, p_true, q_true, r_true, 0.1, 0.05)
-    bias = np.array([0.01, -0.005, 0.003])  # rad/s
-    data = _data(p=p_true + bias[0], q=q_true + bias[1], r=r_true + bias[2], phi=phi, theta=theta)
-    result = compatibility_check(data)
-    np.testing.assert_allclose(result.biases, bias, atol=2e-4)
-    assert result.residual_rms["after"] < 1e-3 * result.residual_rms["before"]
