@@ -36,6 +36,8 @@ import xarray as xr
 from numpy.typing import ArrayLike, NDArray
 
 from flexflight.errors import IdentificationError
+from flexflight.identify.preprocess import concatenate, segment
+from flexflight.model.flight_data import FlightData
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
@@ -461,4 +463,56 @@ def estimate_frequency_response(
         input_autospectra=np.where(good.any(axis=0)[None], guu.T, np.nan),
         window_check_passed=not messages,
         warnings=tuple(messages),
+    )
+
+
+def estimate_frequency_response_from_data(
+    data: FlightData,
+    inputs: Sequence[str],
+    outputs: Sequence[str],
+    frequencies: ArrayLike,
+    window_lengths: Sequence[float],
+    maneuvers: Sequence[str] | None = None,
+    overlap: float = 0.8,
+    window: str = "hann",
+    modes: Sequence[tuple[float, float]] = (),
+) -> EstimatedFrequencyResponse:
+    """Frequency responses from flight data: segment, detrend and join maneuvers, then estimate.
+
+    Parameters
+    ----------
+    data
+        Flight data (SI channels on a uniform time base).
+    inputs, outputs
+        Channel names of the inputs and outputs.
+    frequencies, window_lengths, overlap, window, modes
+        As for :func:`estimate_frequency_response` (ω [rad/s], T_win [s]).
+    maneuvers
+        Names of the maneuvers to use; each is cut out, detrended (mean and linear drift) and
+        the segments are joined end to end (:func:`~flexflight.identify.preprocess.concatenate`,
+        CIFER practice, note §2.1). Default: the whole record.
+
+    Returns
+    -------
+    EstimatedFrequencyResponse
+        As :func:`estimate_frequency_response`.
+    """
+    if maneuvers is not None:
+        if not maneuvers:
+            raise IdentificationError("maneuvers must name at least one maneuver, got none")
+        data = concatenate([segment(data, name) for name in maneuvers])
+    missing = [n for n in (*inputs, *outputs) if n not in data.channels]
+    if missing:
+        raise IdentificationError(
+            f"no channel {missing[0]!r} in the flight data; available: {sorted(data.channels)}"
+        )
+    return estimate_frequency_response(
+        data.times,
+        {n: data.channels[n] for n in inputs},
+        {n: data.channels[n] for n in outputs},
+        frequencies,
+        window_lengths,
+        overlap=overlap,
+        window=window,
+        modes=modes,
     )

@@ -15,13 +15,16 @@ import numpy as np
 import pytest
 from scipy import signal
 
+from flexflight.errors import IdentificationError, ModelError
 from flexflight.identify.frequency_response import (
     WindowLengthWarning,
     estimate_frequency_response,
+    estimate_frequency_response_from_data,
     minimum_window_length,
     overlap_error_factor,
     taper,
 )
+from flexflight.model.flight_data import FlightData, Maneuver
 from flexflight.simulate.inputs import log_sweep
 
 DT = 0.02  # 50 Hz
@@ -174,3 +177,43 @@ def test_window_rule_warns_for_short_window_on_lightly_damped_mode() -> None:
     assert "seed 002 eq. 2" in short.warnings[0]
     # The short window smears the resonance: its peak |H| falls well below the true 1/(2ζ) = 50.
     assert np.nanmax(np.abs(short.window_response[0, 0, 0])) < 0.5 * 50.0
+
+
+def test_flight_data_entry_point_joins_named_maneuvers() -> None:
+    """Two sweeps in one record, separated by 30 s of unrelated motion and with offsets.
+
+    Closed form: each maneuver is the noise-free response to the same sweep but carries its own
+    constant offset and drift on y; detrending each before joining removes them exactly, and
+    the 30 s of unrelated motion in between is left out. The estimate must therefore equal, to
+    round-off, the estimate from the two clean (detrended) pieces joined by hand, and follow
+    the exact response where γ² > 0.99 to 0.2 dB and 1.5° (the 40 s windows of the
+    single-record test reach 0.1 dB, 1°; the 20 s windows here leak more near the peak).
+    """
+    half = np.arange(0.0, 60.0, DT)
+    sweep = log_sweep(half, 1.0, 0.3, 20.0, 0.0, half[-1], fade=2.0)
+    response = signal.lsim(SYSTEM, sweep, half)[1]
+    junk = np.random.default_rng(3).standard_normal(round(30.0 / DT))
+    u = np.concatenate([sweep, junk, sweep])
+    y = np.concatenate([response + 0.5 + 0.01 * half, -junk, response - 2.0])
+    times = DT * np.arange(u.size)
+    maneuvers = (Maneuver("sweep_1", 0.0, 59.97), Maneuver("sweep_2", 90.0, 149.97))
+    data = FlightData(times, {"u": u, "y": y}, {"u": "rad", "y": "rad/s"}, maneuvers)
+    omega = OMEGA[OMEGA < 8.0]
+    estimate = estimate_frequency_response_from_data(
+        data, ["u"], ["y"], omega, [20.0], maneuvers=["sweep_1", "sweep_2"]
+    )
+    piece = half < 59.97
+    clean_u, clean_y = (np.tile(signal.detrend(v[piece]), 2) for v in (sweep, response))
+    by_hand = estimate_frequency_response(
+        DT * np.arange(clean_u.size), {"u": clean_u}, {"y": clean_y}, omega, [20.0]
+    )
+    np.testing.assert_allclose(estimate.response, by_hand.response, rtol=1e-9, equal_nan=True)
+    ratio = estimate.pair("y", "u") / _exact(SYSTEM, omega)
+    high = estimate.pair_coherence("y", "u") > 0.99
+    assert high.sum() >= 8
+    assert np.max(np.abs(20 * np.log10(np.abs(ratio[high])))) < 0.2
+    assert np.max(np.abs(np.degrees(np.angle(ratio[high])))) < 1.5
+    with pytest.raises(IdentificationError, match=r"'elevator'.*available: \['u', 'y'\]"):
+        estimate_frequency_response_from_data(data, ["elevator"], ["y"], omega, [20.0])
+    with pytest.raises(ModelError, match="sweep_3"):
+        estimate_frequency_response_from_data(data, ["u"], ["y"], omega, [20.0], ["sweep_3"])
