@@ -107,6 +107,9 @@ class EstimatedFrequencyResponse:
         False when a declared lightly damped mode needs a longer window than the longest used.
     warnings
         Texts of the warnings raised during estimation.
+    output_autospectra
+        Composite output autospectra G_yy [output unit²·s/rad], shape (n_y, n_ω); None when
+        the object was built without them.
     """
 
     frequencies: FloatArray
@@ -123,6 +126,7 @@ class EstimatedFrequencyResponse:
     input_autospectra: FloatArray
     window_check_passed: bool
     warnings: tuple[str, ...]
+    output_autospectra: FloatArray | None = None
 
     def pair(self, output: str, input: str) -> ComplexArray:
         """The response ``output/input`` over frequency."""
@@ -273,12 +277,15 @@ def _window_spectra(
     w = taper(n_window, kind)
     starts = step * np.arange(n_windows)
     segments = data[starts[:, None] + np.arange(n_window)[None, :]]  # (K, n, c)
-    segments = segments - segments.mean(axis=1, keepdims=True)
-    kernel = np.exp(-1j * np.outer(np.arange(n_window) * dt, frequencies))  # (n, ω)
-    transforms = dt * np.einsum("knc,nf->kfc", segments * w[None, :, None], kernel)
+    segments = (segments - segments.mean(axis=1, keepdims=True)) * w[None, :, None]
+    # The DFT of every window and channel as two real matrix products (one BLAS call each).
+    phase = np.outer(frequencies, np.arange(n_window) * dt)  # (ω, n)
+    columns = np.moveaxis(segments, 1, 0).reshape(n_window, -1)  # (n, K·c)
+    transforms = dt * (np.cos(phase) @ columns - 1j * (np.sin(phase) @ columns))
+    transforms = transforms.reshape(frequencies.size, n_windows, -1)  # (ω, K, c)
     t_window = n_window * dt
     scale = 2.0 / (np.mean(w**2) * t_window) / (2.0 * np.pi)  # one-sided, per rad/s
-    spectra = scale * np.einsum("kfa,kfb->fab", transforms.conj(), transforms) / n_windows
+    spectra = scale * (np.swapaxes(transforms.conj(), 1, 2) @ transforms) / n_windows
     n_effective = 1.0 / overlap_error_factor(w, step, n_windows)
     return spectra, n_effective
 
@@ -463,6 +470,7 @@ def estimate_frequency_response(
         input_autospectra=np.where(good.any(axis=0)[None], guu.T, np.nan),
         window_check_passed=not messages,
         warnings=tuple(messages),
+        output_autospectra=np.where(good, composite[..., n_u, n_u].real, np.nan),
     )
 
 
