@@ -261,14 +261,15 @@ def _detrend(values: FloatArray, times: FloatArray) -> FloatArray:
 def _window_spectra(
     data: FloatArray,
     dt: float,
-    frequencies: FloatArray,
+    kernel: tuple[FloatArray, FloatArray],
     n_window: int,
     overlap: float,
     kind: str,
 ) -> tuple[ComplexArray, float]:
     """Averaged spectral matrix of all channels for one window length.
 
-    Returns the matrix S[ω, a, b] = G_ab = 2/(U T_win) mean_i X_a,i* X_b,i
+    ``kernel`` holds cos(ω t_n) and sin(ω t_n), shape (n_ω, >= n_window), for t_n = n Δt (the
+    prefix of the longest window serves every shorter one). Returns the matrix S[ω, a, b] = G_ab = 2/(U T_win) mean_i X_a,i* X_b,i
     [unit_a·unit_b·s/rad] and the effective number of independent averages.
     """
     n_samples = data.shape[0]
@@ -279,10 +280,10 @@ def _window_spectra(
     segments = data[starts[:, None] + np.arange(n_window)[None, :]]  # (K, n, c)
     segments = (segments - segments.mean(axis=1, keepdims=True)) * w[None, :, None]
     # The DFT of every window and channel as two real matrix products (one BLAS call each).
-    phase = np.outer(frequencies, np.arange(n_window) * dt)  # (ω, n)
+    cosine, sine = (part[:, :n_window] for part in kernel)
     columns = np.moveaxis(segments, 1, 0).reshape(n_window, -1)  # (n, K·c)
-    transforms = dt * (np.cos(phase) @ columns - 1j * (np.sin(phase) @ columns))
-    transforms = transforms.reshape(frequencies.size, n_windows, -1)  # (ω, K, c)
+    transforms = dt * (cosine @ columns - 1j * (sine @ columns))
+    transforms = transforms.reshape(cosine.shape[0], n_windows, -1)  # (ω, K, c)
     t_window = n_window * dt
     scale = 2.0 / (np.mean(w**2) * t_window) / (2.0 * np.pi)  # one-sided, per rad/s
     spectra = scale * (np.swapaxes(transforms.conj(), 1, 2) @ transforms) / n_windows
@@ -417,9 +418,11 @@ def estimate_frequency_response(
     stack = np.zeros((lengths.size, n_y, omega.size, n_u + 1, n_u + 1), dtype=complex)
     effective = np.zeros((lengths.size, omega.size))
     resolved = np.zeros((lengths.size, omega.size), dtype=bool)
+    phase = np.outer(omega, dt * np.arange(min(t.size, round(lengths[-1] / dt))))
+    kernel = (np.cos(phase), np.sin(phase))
     for k, length in enumerate(lengths):
         n_window = min(t.size, round(length / dt))
-        spectra, n_eff = _window_spectra(data, dt, omega, n_window, overlap, window)
+        spectra, n_eff = _window_spectra(data, dt, kernel, n_window, overlap, window)
         resolved[k] = omega >= 2 * np.pi * MIN_PERIODS_PER_WINDOW / (n_window * dt)
         for j in range(n_y):
             stack[k, j] = spectra[:, [*range(n_u), n_u + j], :][:, :, [*range(n_u), n_u + j]]
