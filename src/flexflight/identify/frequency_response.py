@@ -269,8 +269,9 @@ def _window_spectra(
     """Averaged spectral matrix of all channels for one window length.
 
     ``kernel`` holds cos(ω t_n) and sin(ω t_n), shape (n_ω, >= n_window), for t_n = n Δt (the
-    prefix of the longest window serves every shorter one). Returns the matrix S[ω, a, b] = G_ab = 2/(U T_win) mean_i X_a,i* X_b,i
-    [unit_a·unit_b·s/rad] and the effective number of independent averages.
+    prefix of the longest window serves every shorter one). Returns the matrix
+    S[ω, a, b] = G_ab = 2/(U T_win) mean_i X_a,i* X_b,i [unit_a·unit_b·s/rad] and the
+    effective number of independent averages.
     """
     n_samples = data.shape[0]
     step = max(1, round(n_window * (1.0 - overlap)))
