@@ -23,6 +23,8 @@ test: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python bench/realtime.py --write docs/performance.md
+	$(BIN)/python bench/flutter_sweep.py --write docs/performance.md
+	$(BIN)/python bench/frequency_response.py --write docs/performance.md
 
 docs: $(STAMP)
 	$(BIN)/python docs/examples/build_docs.py

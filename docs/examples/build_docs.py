@@ -26,6 +26,7 @@ SCRIPTS = (
     ("regional_jet_analysis.py", []),
     ("pilot_figures.py", []),
     ("identification_figures.py", []),
+    ("compatibility_figures.py", []),
 )
 
 
