@@ -97,7 +97,7 @@ def frequency_response_fit(
         ax_mag, ax_phase, ax_coh = axes[:, column]
         model_phase = _unwrapped_deg(model)
         with np.errstate(divide="ignore"):
-            ax_mag.semilogx(omega, 20 * np.log10(np.abs(measured)), label="flight data")
+            ax_mag.semilogx(omega, 20 * np.log10(np.abs(measured)), label="measured")
             ax_mag.semilogx(omega, 20 * np.log10(np.abs(model)), "k--", label="model")
             ax_mag.semilogx(
                 fitted.frequencies,
@@ -206,7 +206,7 @@ def verification_figure(
     outputs = verification.output_names
     fig, axes = stacked_axes(len(outputs), height=1.2 + 2.0 * len(outputs))
     for i, (ax, name) in enumerate(zip(axes, outputs, strict=True)):
-        ax.plot(result.times, result.measured[:, i], label="flight data", linewidth=1.2)
+        ax.plot(result.times, result.measured[:, i], label="measured", linewidth=1.2)
         ax.plot(
             result.times,
             result.simulated[:, i],
