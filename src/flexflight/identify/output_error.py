@@ -370,9 +370,10 @@ class _Problem:
     def residuals(self, p: FloatArray) -> list[FloatArray]:
         """Fitted residuals z − y − b of every maneuver, each (n_t, n_fit)."""
         out = []
-        for m, record in enumerate(self.records):
-            y = self.simulated(p, m)
-            out.append(record.outputs[:, self.fit_columns[m]] - y[:, self.model_fit])
+        with np.errstate(over="ignore", invalid="ignore"):  # a diverging trial is rejected
+            for m, record in enumerate(self.records):
+                y = self.simulated(p, m)
+                out.append(record.outputs[:, self.fit_columns[m]] - y[:, self.model_fit])
         return out
 
     def sensitivities(self, p: FloatArray) -> list[tuple[FloatArray, FloatArray]]:
@@ -426,8 +427,9 @@ def _variance(residuals: list[FloatArray], floor: float) -> FloatArray:
 
 
 def _weighted(residuals: list[FloatArray], variance: FloatArray) -> float:
-    """½ Σ vᵀ R⁻¹ v."""
-    return float(0.5 * sum(np.sum(v**2 / variance) for v in residuals))
+    """½ Σ vᵀ R⁻¹ v (inf for a diverged trial)."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        return float(0.5 * sum(np.sum(v**2 / variance) for v in residuals))
 
 
 def _likelihood(residuals: list[FloatArray], variance: FloatArray, samples: int) -> float:
