@@ -117,13 +117,11 @@ def air_data(
     )
 
 
-def coefficients(
-    air: AirData, omega_b: Array, controls: Array, eta: Array, eta_dot: Array, p: Parameters
-) -> Array:
-    """Coefficient rows [..., 6 + n_active] with α̇ = β̇ = 0 and η_qs = 0."""
+def features(air: AirData, omega_b: Array, controls: Array, eta: Array, eta_dot: Array) -> Array:
+    """Feature vectors [..., n_features] (columns of ``Parameters.matrix``), α̇ = β̇ = 0."""
     inv_speed = 1.0 / air.speed
     zero = np.zeros_like(air.speed)
-    features = np.concatenate(
+    vector: Array = np.concatenate(
         [
             np.stack(
                 [
@@ -145,7 +143,14 @@ def coefficients(
         ],
         axis=-1,
     )
-    rows = _apply(p.matrix, features)
+    return vector
+
+
+def coefficients(
+    air: AirData, omega_b: Array, controls: Array, eta: Array, eta_dot: Array, p: Parameters
+) -> Array:
+    """Coefficient rows [..., 6 + n_active] with α̇ = β̇ = 0 and η_qs = 0."""
+    rows = _apply(p.matrix, features(air, omega_b, controls, eta, eta_dot))
     for part in p.tables:
         query = [
             {"alpha": air.alpha, "beta": air.beta, "mach": air.mach}[v] for v in part.variables

@@ -23,12 +23,14 @@ the RK4 stage times (or held over each sample interval, the zero-order hold of
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
 
+from flexflight.assembly import kernel
 from flexflight.assembly.parameters import feature_names
 from flexflight.assembly.system import OperatingPoint, System
 from flexflight.errors import IdentificationError
@@ -65,6 +67,44 @@ def derivative_scale(system: System, feature: str) -> float:
     return length if length > 0.0 else 1.0
 
 
+def _locate(system: System, names: Sequence[str]) -> tuple[list[int], list[int], list[float]]:
+    """Matrix rows, columns and file-convention scales of derivatives ``"<row>:<feature>"``."""
+    axes_rows = BODY_ROWS if system.aircraft.aero.axes == "body" else STABILITY_ROWS
+    features = feature_names(system.aircraft, system.modes)
+    rows, columns, scales = [], [], []
+    for name in names:
+        row, _, feature = name.partition(":")
+        if row not in axes_rows or feature not in features:
+            raise IdentificationError(
+                f"parameter {name!r}: expected '<row>:<feature>' with row in "
+                f"{list(axes_rows)} and feature in {list(features)}"
+            )
+        rows.append(axes_rows.index(row))
+        columns.append(features.index(feature))
+        scales.append(derivative_scale(system, feature))
+    return rows, columns, scales
+
+
+def with_derivatives(system: System, values: Mapping[str, float]) -> System:
+    """``system`` with derivatives ``"<row>:<feature>"`` set (file convention, see module doc).
+
+    Names whose feature the system lacks (``eta:<mode>`` of a mode that is off) are skipped.
+    """
+    features = feature_names(system.aircraft, system.modes)
+    present = [n for n in values if n.partition(":")[2] in features]
+    rows, columns, scales = _locate(system, present)
+    matrix = system.params.matrix.copy()
+    matrix[rows, columns] = np.array([values[n] for n in present]) * np.array(scales)
+    return replace(system, params=system.params.with_matrix(matrix))
+
+
+def read_derivatives(system: System, names: Sequence[str]) -> dict[str, float]:
+    """Values of derivatives ``"<row>:<feature>"`` in ``system`` (file convention)."""
+    rows, columns, scales = _locate(system, list(names))
+    values = system.params.matrix[rows, columns] / np.array(scales)
+    return dict(zip(names, values.tolist(), strict=True))
+
+
 @dataclass(frozen=True)
 class AircraftModel:
     """A :class:`System` with free aerodynamic derivatives, flown from a trim point.
@@ -92,6 +132,12 @@ class AircraftModel:
         smooth inputs such as measured surface positions); ``"zero-order"``: each sample held
         over its interval, as :func:`flexflight.simulate.simulate` (equal to it to round-off
         with ``substeps=1``).
+    hold_trim
+        Shift the constant term ``<row>:1`` of every row with a free derivative by
+        ``−Δθ·z_trim`` (z_trim the feature at ``point``) so the coefficients at ``point``
+        do not change with θ: ``point`` stays an equilibrium for every θ and the derivatives
+        act on perturbations from it. Without it a changed ``CZ:alpha`` or ``Cm:alpha``
+        would start every maneuver out of trim.
     """
 
     system: System
@@ -102,25 +148,20 @@ class AircraftModel:
     initial: tuple[str, ...] = ("u", "w", "q", "theta")
     substeps: int = 1
     input_hold: Literal["linear", "zero-order"] = "linear"
+    hold_trim: bool = True
     _rows: NDArray[np.intp] = field(init=False, repr=False)
     _columns: NDArray[np.intp] = field(init=False, repr=False)
     _scales: FloatArray = field(init=False, repr=False)
+    _trim_features: FloatArray = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         system = self.system
-        axes_rows = BODY_ROWS if system.aircraft.aero.axes == "body" else STABILITY_ROWS
-        features = feature_names(system.aircraft, system.modes)
-        rows, columns, scales = [], [], []
-        for name in self.parameters:
-            row, _, feature = name.partition(":")
-            if row not in axes_rows or feature not in features:
-                raise IdentificationError(
-                    f"parameter {name!r}: expected '<row>:<feature>' with row in "
-                    f"{list(axes_rows)} and feature in {list(features)}"
-                )
-            rows.append(axes_rows.index(row))
-            columns.append(features.index(feature))
-            scales.append(derivative_scale(system, feature))
+        rows, columns, scales = _locate(system, self.parameters)
+        if self.hold_trim and "1" in [name.partition(":")[2] for name in self.parameters]:
+            raise IdentificationError(
+                f"parameters {list(self.parameters)}: constant terms '<row>:1' are set by the "
+                "trim when hold_trim=True; leave them out or pass hold_trim=False"
+            )
         if len(set(self.parameters)) != len(self.parameters):
             raise IdentificationError(f"parameters repeat a name: {list(self.parameters)}")
         for label, names, signals in (
@@ -143,6 +184,15 @@ class AircraftModel:
         object.__setattr__(self, "_rows", np.array(rows, dtype=np.intp))
         object.__setattr__(self, "_columns", np.array(columns, dtype=np.intp))
         object.__setattr__(self, "_scales", np.array(scales, dtype=float))
+        evaluation = kernel.evaluate(self.point.state, self.point.input, system.params)
+        trim_features = kernel.features(
+            evaluation.air,
+            self.point.state[3:6],
+            self.point.input[: system.params.n_controls],
+            evaluation.eta,
+            evaluation.eta_dot,
+        )
+        object.__setattr__(self, "_trim_features", np.asarray(trim_features, dtype=float))
 
     @property
     def parameter_names(self) -> tuple[str, ...]:
@@ -181,7 +231,12 @@ class AircraftModel:
             )
         base = self.system.params.matrix
         out = np.broadcast_to(base, (*values.shape[:-1], *base.shape)).copy()
-        out[..., self._rows, self._columns] = values * self._scales
+        stored = values * self._scales
+        out[..., self._rows, self._columns] = stored
+        if self.hold_trim:
+            shift = (stored - base[self._rows, self._columns]) * self._trim_features[self._columns]
+            for j, row in enumerate(self._rows):
+                out[..., row, 0] -= shift[..., j]
         return out
 
     def with_theta(self, theta: FloatArray) -> System:
