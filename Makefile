@@ -25,6 +25,7 @@ bench: $(STAMP)
 	$(BIN)/python bench/realtime.py --write docs/performance.md
 	$(BIN)/python bench/flutter_sweep.py --write docs/performance.md
 	$(BIN)/python bench/frequency_response.py --write docs/performance.md
+	$(BIN)/python bench/output_error.py --write docs/performance.md
 
 docs: $(STAMP)
 	$(BIN)/python docs/examples/build_docs.py

@@ -27,6 +27,7 @@ SCRIPTS = (
     ("pilot_figures.py", []),
     ("identification_figures.py", []),
     ("compatibility_figures.py", []),
+    ("output_error_figures.py", []),
 )
 
 
