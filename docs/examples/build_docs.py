@@ -29,6 +29,7 @@ SCRIPTS = (
     ("compatibility_figures.py", []),
     ("output_error_figures.py", []),
     ("state_space_fit_figures.py", []),
+    ("wide_body_campaign.py", []),
 )
 
 
