@@ -1,69 +1,134 @@
-"""``flexflight ident``: frequency responses (and optionally a transfer-function fit) from a log."""
+"""``flexflight ident`` and ``flexflight compat``: identification from a flight log.
+
+``ident`` runs the CIFER chain on the chosen maneuvers of a log — conditioned frequency
+responses with coherence, an optional transfer-function fit, an optional state-space fit of a
+model-structure file — then optionally output error in the time domain from the state-space
+estimate and a time-domain verification on held-out maneuvers. ``compat`` checks the
+kinematic consistency of a log. Both can write an HTML report with the figures.
+"""
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import numpy as np
 import typer
+from matplotlib.figure import Figure
 
 from flexflight.cli.common import Json, app, console, emit, quantity
 from flexflight.errors import FlexflightError
-from flexflight.identify.frequency_response import estimate_frequency_response
+from flexflight.identify.compatibility import compatibility_check
+from flexflight.identify.frequency_response import (
+    EstimatedFrequencyResponse,
+    estimate_frequency_response_from_data,
+)
+from flexflight.identify.linear_structure import LinearStructure
+from flexflight.identify.model_structure_file import load_model_structure
+from flexflight.identify.output_error import estimate_output_error
+from flexflight.identify.parameterized_model import LinearStructureModel, ManeuverRecord
+from flexflight.identify.state_space_fit import fit_state_space
 from flexflight.identify.transfer_function import fit_transfer_function
-from flexflight.io.flight_logs import read_csv, read_netcdf
+from flexflight.identify.verification import verify
+from flexflight.io.flight_logs import read_csv, read_mat, read_netcdf
+from flexflight.model.flight_data import FlightData, Maneuver
 from flexflight.report.html import Section, Table, write_report
 
+LogArg = Annotated[Path, typer.Argument(help="flight log: .csv (column 'time'), .nc or .mat")]
+Units = Annotated[
+    str | None, typer.Option(help="units in the file, e.g. 'beta=deg,p=deg/s' (default SI)")
+]
+ManeuverOption = Annotated[
+    list[str] | None,
+    typer.Option("--maneuver", help="segment NAME=START:END [s]; repeat for several"),
+]
+Out = Annotated[Path | None, typer.Option(help="HTML report to write (figures embedded)")]
 
-def _channels(text: str, option: str) -> list[str]:
+
+def _names(text: str, option: str) -> list[str]:
     names = [n.strip() for n in text.split(",") if n.strip()]
     if not names:
-        raise FlexflightError(f"{option}: give at least one channel name")
+        raise FlexflightError(f"{option}: give at least one name")
     return names
 
 
-@app.command()
-def ident(
-    log: Annotated[Path, typer.Argument(help="flight log: .csv (column 'time') or .nc")],
-    inputs: Annotated[str, typer.Option("--input", help="input channels, comma separated")],
-    outputs: Annotated[str, typer.Option("--output", help="output channels, comma separated")],
-    frequencies: Annotated[
-        str, typer.Option(help="START:STOP:COUNT log-spaced [rad/s], e.g. 0.3:20:120")
-    ] = "0.3:20:120",
-    windows: Annotated[str, typer.Option(help="window lengths [s], comma separated")] = "20,40",
-    fit: Annotated[
-        str | None, typer.Option(help="fit OUTPUT/INPUT with NUM/DEN orders, e.g. q/elevator:1/2")
-    ] = None,
-    out: Annotated[Path | None, typer.Option(help="HTML report to write")] = None,
-    as_json: Json = False,
-) -> None:
-    """Frequency responses with coherence from a log; optionally a transfer-function fit."""
-    in_names, out_names = _channels(inputs, "--input"), _channels(outputs, "--output")
-    channel_map = {n: n for n in in_names + out_names}
-    reader = read_netcdf if log.suffix.lower() == ".nc" else read_csv
-    data = reader(log, channel_map)
+def _units(text: str | None) -> dict[str, str]:
+    if not text:
+        return {}
+    units = {}
+    for item in _names(text, "--units"):
+        name, sep, unit = item.partition("=")
+        if not sep or not name.strip() or not unit.strip():
+            raise FlexflightError(f"--units: {item!r} is not CHANNEL=UNIT (e.g. beta=deg)")
+        units[name.strip()] = unit.strip()
+    return units
+
+
+def _maneuvers(items: Sequence[str]) -> tuple[Maneuver, ...]:
+    out = []
+    for item in items:
+        name, sep, span = item.partition("=")
+        start, colon, end = span.partition(":")
+        try:
+            if not (sep and colon and name.strip()):
+                raise ValueError
+            out.append(Maneuver(name.strip(), float(start), float(end)))
+        except ValueError as error:
+            raise FlexflightError(
+                f"--maneuver {item!r}: expected NAME=START:END in seconds, start < end"
+            ) from error
+    return tuple(out)
+
+
+def read_log(
+    log: Path, channels: Sequence[str], units: dict[str, str], maneuvers: Sequence[str]
+) -> FlightData:
+    """The named channels of a log in SI, with the ``--maneuver`` segments attached."""
+    channel_map = {n: n for n in dict.fromkeys(channels)}
+    unknown = sorted(set(units) - set(channel_map))
+    if unknown:
+        raise FlexflightError(f"--units names channels not read: {unknown}")
+    suffix = log.suffix.lower()
+    if suffix == ".nc":
+        data = read_netcdf(log, channel_map, units or None)
+    elif suffix == ".mat":
+        data = read_mat(log, channel_map, units)
+    else:
+        data = read_csv(log, channel_map, units)
+    segments = _maneuvers(maneuvers)
     try:
-        low, high, count = frequencies.split(":")
-        omega = np.geomspace(
+        return FlightData(data.times, data.channels, data.units, segments, data.metadata)
+    except ValueError as error:
+        raise FlexflightError(f"{log}: {error}") from error
+
+
+def _frequencies(text: str) -> np.ndarray:
+    try:
+        low, high, count = text.split(":")
+        return np.geomspace(
             quantity("--frequencies", low, "frequency"),
             quantity("--frequencies", high, "frequency"),
             int(count),
         )
     except ValueError as error:
-        raise FlexflightError(
-            f"--frequencies {frequencies!r}: expected START:STOP:COUNT"
-        ) from error
-    lengths = [quantity("--windows", w, "time") for w in windows.split(",")]
-    frf = estimate_frequency_response(
-        data.times,
-        {n: data.channels[n] for n in in_names},
-        {n: data.channels[n] for n in out_names},
-        omega,
-        lengths,
-    )
-    summary: dict[str, object] = {
-        "frequencies": omega.tolist(),
+        raise FlexflightError(f"--frequencies {text!r}: expected START:STOP:COUNT") from error
+
+
+def _records(
+    data: FlightData, structure: LinearStructure, names: Sequence[str]
+) -> list[ManeuverRecord]:
+    """One record per maneuver (the whole log when none are named)."""
+    chosen: Sequence[str | None] = list(names) or [None]
+    return [
+        ManeuverRecord.from_flight_data(data, structure.inputs, structure.outputs, name)
+        for name in chosen
+    ]
+
+
+def _frf_summary(frf: EstimatedFrequencyResponse) -> dict[str, Any]:
+    return {
+        "frequencies": frf.frequencies.tolist(),
         "pairs": [
             {
                 "output": y,
@@ -71,41 +136,297 @@ def ident(
                 "magnitude_db": np.round(20 * np.log10(np.abs(frf.pair(y, u))), 6).tolist(),
                 "coherence": np.round(frf.pair_coherence(y, u), 6).tolist(),
             }
-            for y in out_names
-            for u in in_names
+            for y in frf.output_names
+            for u in frf.input_names
         ],
         "window_check_passed": frf.window_check_passed,
         "warnings": list(frf.warnings),
     }
-    sections = []
+
+
+def _parameter_table(names: Sequence[str], values: Any, bounds: Any, percent: Any) -> Table:
+    rows = [
+        (name, f"{values[i]:.5g}", f"{bounds[i]:.3g}", f"{percent[i]:.3g}")
+        for i, name in enumerate(names)
+    ]
+    return Table(("parameter", "estimate", "Cramér–Rao bound", "CR %"), rows)
+
+
+@app.command()
+def ident(
+    log: LogArg,
+    inputs: Annotated[str, typer.Option("--input", help="input channels, comma separated")],
+    outputs: Annotated[str, typer.Option("--output", help="output channels, comma separated")],
+    frequencies: Annotated[
+        str, typer.Option(help="START:STOP:COUNT log-spaced [rad/s], e.g. 0.3:20:120")
+    ] = "0.3:20:120",
+    windows: Annotated[str, typer.Option(help="window lengths [s], comma separated")] = "20,40",
+    units: Units = None,
+    maneuver: ManeuverOption = None,
+    use: Annotated[
+        str | None, typer.Option(help="maneuvers to identify from (default: all not verified)")
+    ] = None,
+    verify_on: Annotated[
+        str | None, typer.Option("--verify", help="held-out maneuvers for verification")
+    ] = None,
+    fit: Annotated[
+        str | None, typer.Option(help="fit OUTPUT/INPUT with NUM/DEN orders, e.g. q/elevator:1/2")
+    ] = None,
+    structure_file: Annotated[
+        Path | None, typer.Option("--structure", help="model-structure file to fit (.yaml)")
+    ] = None,
+    output_error: Annotated[
+        bool, typer.Option("--output-error", help="then refine the structure by output error")
+    ] = False,
+    out: Out = None,
+    as_json: Json = False,
+) -> None:
+    """Frequency responses, fits, output error and verification from a flight log."""
+    in_names, out_names = _names(inputs, "--input"), _names(outputs, "--output")
+    data = read_log(log, in_names + out_names, _units(units), maneuver or [])
+    held_out = _names(verify_on, "--verify") if verify_on else []
+    for name in held_out:
+        data.maneuver(name)
+    identified = (
+        _names(use, "--use") if use else [m.name for m in data.maneuvers if m.name not in held_out]
+    )
+    if held_out and not data.maneuvers:
+        raise FlexflightError("--verify needs maneuvers (--maneuver NAME=START:END)")
+    if output_error and structure_file is None:
+        raise FlexflightError("--output-error needs --structure")
+    omega = _frequencies(frequencies)
+    lengths = [quantity("--windows", w, "time") for w in windows.split(",")]
+    frf = estimate_frequency_response_from_data(
+        data, in_names, out_names, omega, lengths, maneuvers=identified or None
+    )
+    summary: dict[str, Any] = _frf_summary(frf)
+    summary["maneuvers"] = {"identified": identified, "verified": held_out}
+    sections = [_frf_section(frf, log.name, out is not None)]
     if fit is not None:
-        try:
-            pair, orders = fit.split(":")
-            y, u = pair.split("/")
-            num, den = (int(k) for k in orders.split("/"))
-        except ValueError as error:
-            raise FlexflightError(f"--fit {fit!r}: expected OUTPUT/INPUT:NUM/DEN") from error
-        result = fit_transfer_function(frf, y, u, num, den, (float(omega[0]), float(omega[-1])))
-        summary["fit"] = result.to_dict()
-        sections.append(Section(f"Fit of {y}/{u}", (str(result.factors),)))
+        sections.append(_transfer_function(frf, fit, omega, summary, out is not None))
+    structure: LinearStructure | None = None
+    if structure_file is not None:
+        structure = load_model_structure(structure_file)
+        missing = sorted(set(structure.inputs + structure.outputs) - set(in_names + out_names))
+        if missing:
+            raise FlexflightError(
+                f"{structure_file}: signals {missing} are not among --input/--output channels"
+            )
+        structure, section = _state_space(structure, frf, omega, summary, out is not None)
+        sections.append(section)
+        if output_error:
+            structure, section = _output_error(structure, data, identified, summary)
+            sections.append(section)
+        if held_out:
+            sections.append(_verification(structure, data, held_out, summary, out is not None))
     if out is not None:
-        rows = [
-            (f"{p['output']}/{p['input']}", float(np.nanmean(p["coherence"])))  # type: ignore[arg-type]
-            for p in summary["pairs"]  # type: ignore[attr-defined]
-        ]
-        write_report(
-            out,
-            f"Frequency responses from {log.name}",
-            [Section("Pairs", (), (Table(("pair", "mean coherence"), rows),)), *sections],
-        )
+        write_report(out, f"Identification from {log.name}", sections)
+        summary["report"] = str(out)
     if as_json:
         emit(summary)
         return
-    for pair_summary in summary["pairs"]:  # type: ignore[attr-defined]
-        mean = float(np.nanmean(pair_summary["coherence"]))
-        name = f"{pair_summary['output']}/{pair_summary['input']}"
-        console.print(f"{name}: mean coherence {mean:.3f}")
-    if "fit" in summary:
-        console.print(sections[-1].paragraphs[0])
+    _print(summary, frf)
+
+
+def _frf_section(frf: EstimatedFrequencyResponse, name: str, plots: bool) -> Section:
+    rows = [
+        (f"{y}/{u}", f"{float(np.nanmean(frf.pair_coherence(y, u))):.3f}")
+        for y in frf.output_names
+        for u in frf.input_names
+    ]
+    figures: list[Figure] = []
+    if plots:
+        from flexflight.report.identification_plots import spectra_figure
+
+        figures.append(spectra_figure(frf, title=f"Spectra and coherence, {name}"))
+    notes = [f"Windows {', '.join(f'{w:g}' for w in frf.window_lengths)} s (composite)."]
+    notes += [f"Warning: {w}" for w in frf.warnings]
+    return Section(
+        "Frequency responses", notes, (Table(("pair", "mean coherence"), rows),), figures
+    )
+
+
+def _transfer_function(
+    frf: EstimatedFrequencyResponse,
+    text: str,
+    omega: np.ndarray,
+    summary: dict[str, Any],
+    plots: bool,
+) -> Section:
+    try:
+        pair, orders = text.split(":")
+        y, u = pair.split("/")
+        num, den = (int(k) for k in orders.split("/"))
+    except ValueError as error:
+        raise FlexflightError(f"--fit {text!r}: expected OUTPUT/INPUT:NUM/DEN") from error
+    result = fit_transfer_function(frf, y, u, num, den, (float(omega[0]), float(omega[-1])))
+    summary["fit"] = result.to_dict()
+    figures: list[Figure] = []
+    if plots:
+        from flexflight.report.identification_plots import cramer_rao_chart
+
+        figures.append(cramer_rao_chart(result, title=f"Accuracy of the {y}/{u} fit"))
+    return Section(
+        f"Transfer-function fit of {y}/{u}",
+        (str(result.factors), result.guidance()),
+        (
+            _parameter_table(
+                result.parameter_names,
+                result.parameters,
+                result.cramer_rao,
+                result.cramer_rao_percent,
+            ),
+        ),
+        figures,
+    )
+
+
+def _state_space(
+    structure: LinearStructure,
+    frf: EstimatedFrequencyResponse,
+    omega: np.ndarray,
+    summary: dict[str, Any],
+    plots: bool,
+) -> tuple[LinearStructure, Section]:
+    result = fit_state_space(structure, frf, frequency_ranges=(float(omega[0]), float(omega[-1])))
+    summary["state_space"] = result.to_dict()
+    figures: list[Figure] = []
+    if plots:
+        from flexflight.report.identification_plots import cramer_rao_chart, frequency_response_fit
+
+        figures += [
+            frequency_response_fit(frf, result, title="Frequency responses and state-space fit"),
+            cramer_rao_chart(result, title="Accuracy of the state-space fit"),
+        ]
+    costs = Table(("pair", "J"), [(f"{p.output}/{p.input}", f"{p.cost:.3g}") for p in result.pairs])
+    table = _parameter_table(
+        result.parameter_names, result.parameters, result.cramer_rao, result.cramer_rao_percent
+    )
+    section = Section(
+        "State-space fit (frequency domain)", (result.guidance(),), (costs, table), figures
+    )
+    return result.structure, section
+
+
+def _output_error(
+    structure: LinearStructure, data: FlightData, names: Sequence[str], summary: dict[str, Any]
+) -> tuple[LinearStructure, Section]:
+    records = _records(data, structure, names)
+    result = estimate_output_error(
+        LinearStructureModel(structure), records, free_initial=structure.states
+    )
+    summary["output_error"] = result.to_dict()
+    estimate = structure.with_values(
+        dict(zip(result.parameter_names, result.estimate, strict=True))
+    )
+    table = _parameter_table(
+        result.parameter_names, result.estimate, result.cramer_rao_corrected,
+        result.percentages_corrected,
+    )  # fmt: skip
+    notes = (
+        f"{len(records)} maneuvers, {result.iterations} iterations, {result.message}. "
+        "Bounds corrected for coloured residuals (Morelli & Klein).",
+    )
+    return estimate, Section("Output error (time domain)", notes, (table,))
+
+
+def _verification(
+    structure: LinearStructure,
+    data: FlightData,
+    names: Sequence[str],
+    summary: dict[str, Any],
+    plots: bool,
+) -> Section:
+    records = _records(data, structure, names)
+    model = LinearStructureModel(structure)
+    result = verify(model, model.start, records)
+    summary["verification"] = result.to_dict()
+    figures: list[Figure] = []
+    if plots:
+        from flexflight.report.identification_plots import verification_figure
+
+        figures = [
+            verification_figure(result, title=f"Verification on {name}", record=name,
+                                units=dict(structure.units))
+            for name in names
+        ]  # fmt: skip
+    return Section("Time-domain verification", (result.guidance(),), (), figures)
+
+
+def _print(summary: dict[str, Any], frf: EstimatedFrequencyResponse) -> None:
+    for y in frf.output_names:
+        for u in frf.input_names:
+            console.print(
+                f"{y}/{u}: mean coherence {float(np.nanmean(frf.pair_coherence(y, u))):.3f}"
+            )
+    for key in ("fit", "state_space", "verification"):
+        if key in summary:
+            console.print(summary[key]["guidance"])
+    if "output_error" in summary:
+        oe = summary["output_error"]
+        console.print(f"output error: {oe['iterations']} iterations, {oe['message']}")
     for warning in frf.warnings:
         console.print(f"[yellow]warning:[/yellow] {warning}")
+    if "report" in summary:
+        console.print(f"wrote {summary['report']}")
+
+
+@app.command()
+def compat(
+    log: LogArg,
+    channels: Annotated[
+        str,
+        typer.Option(
+            help="channels to read, named as compatibility quantities or mapped "
+            "with QUANTITY=CHANNEL, e.g. 'p,q,r,ax,ay,az,phi,theta,alpha=aoa'"
+        ),
+    ],
+    units: Units = None,
+    free: Annotated[
+        str | None, typer.Option(help="parameters to estimate, e.g. q_bias,alpha_scale")
+    ] = None,
+    out: Out = None,
+    as_json: Json = False,
+) -> None:
+    """Kinematic consistency of a log: sensor biases, air-data scale factors, reconstruction."""
+    mapping: dict[str, str] = {}
+    for item in _names(channels, "--channels"):
+        quantity_name, _, channel = item.partition("=")
+        mapping[quantity_name.strip()] = (channel or quantity_name).strip()
+    data = read_log(log, list(mapping.values()), _units(units), [])
+    renamed = {q: c for q, c in mapping.items() if q != c}
+    result = compatibility_check(
+        data, free=_names(free, "--free") if free else None, channels=renamed or None
+    )
+    summary: dict[str, Any] = {
+        "parameters": {
+            name: {"value": float(value), "standard_error": float(error)}
+            for name, value, error in zip(
+                result.parameter_names, result.estimates, result.standard_errors, strict=True
+            )
+        },
+        "residual_rms_before": dict(result.residual_rms_before),
+        "residual_rms_after": dict(result.residual_rms_after),
+        "consistent": result.consistent,
+        "verdict": result.verdict,
+    }
+    if out is not None:
+        from flexflight.report.compatibility_plots import compatibility_plot
+
+        table = Table(
+            ("parameter", "estimate", "standard error"),
+            [(n, f"{v['value']:.5g}", f"{v['standard_error']:.3g}")
+             for n, v in summary["parameters"].items()],
+        )  # fmt: skip
+        write_report(
+            out,
+            f"Compatibility check of {log.name}",
+            [Section("Flight-path reconstruction", (result.verdict,), (table,),
+                     (compatibility_plot(result),))],
+        )  # fmt: skip
+    if as_json:
+        emit(summary)
+        return
+    for name, value in summary["parameters"].items():
+        console.print(f"{name}: {value['value']:.5g} ± {value['standard_error']:.3g}")
+    console.print(result.verdict)

@@ -49,6 +49,10 @@ MIN_PERIODS_PER_WINDOW = 2.0
 """A window of length T_win resolves ω >= 2π·2/T_win (two periods per window, CIFER practice)."""
 
 
+VARIANCE_FLOOR = 1e-12
+"""Smallest ε_r² [-] used in the composite weights (noise-free data have ε_r = 0)."""
+
+
 class WindowLengthWarning(UserWarning):
     """A window is too short for a lightly damped mode (seed 002 eq. 2)."""
 
@@ -412,6 +416,15 @@ def estimate_frequency_response(
         )
 
     n_u, n_y = len(input_names), len(output_names)
+    longest = min(t.size, round(lengths[-1] / dt))
+    segments = 1 + (t.size - longest) // max(1, round(longest * (1.0 - overlap)))
+    if segments <= n_u:
+        raise IdentificationError(
+            f"window {lengths[-1]:.4g} s fits {segments} segment(s) of the {record:.4g} s record "
+            f"at {overlap:.0%} overlap: with {n_u} input(s) the coherence is then identically 1 "
+            f"and meaningless; use windows <= T_rec/2 = {record / 2:.4g} s (CIFER practice) or "
+            "a longer record"
+        )
     shape = (lengths.size, n_y, n_u, omega.size)
     window_response = np.full(shape, np.nan, dtype=complex)
     window_coherence = np.full(shape, np.nan)
@@ -434,7 +447,9 @@ def estimate_frequency_response(
         window_coherence[k] = np.where(mask, _transpose(partial), np.nan)
         window_error[k] = np.where(mask, _transpose(error), np.nan)
 
+    # ε_r² floored at (1e-6)²: noise-free data have ε_r = 0, which must not give 1/0 weights
     variance = np.where(np.isfinite(window_error), window_error**2, np.inf).mean(axis=2)
+    variance = np.maximum(variance, VARIANCE_FLOOR)
     with np.errstate(divide="ignore"):
         weights = np.where(resolved[:, None, :], 1.0 / variance, 0.0)  # (n_win, n_y, n_ω)
     total = weights.sum(axis=0)

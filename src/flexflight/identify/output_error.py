@@ -182,7 +182,7 @@ class OutputErrorResult:
             ),
             "parameters": {
                 name: {
-                    "estimate": float(self.estimate[i]),
+                    "value": float(self.estimate[i]),
                     "cramer_rao": float(self.cramer_rao[i]),
                     "cramer_rao_percent": float(self.percentages[i]),
                     "cramer_rao_corrected": float(self.cramer_rao_corrected[i]),

@@ -39,3 +39,96 @@ def test_ident_estimates_and_fits_a_second_order_system(tmp_path):
     assert np.max(np.abs(np.array(pair["magnitude_db"])[coherent] - exact[coherent])) < 0.5
     assert out.exists()
     assert "fit" in data
+
+
+STRUCTURE = """\
+format: flexflight-model-structure
+version: 1
+states: [w, q]
+inputs: [elevator]
+outputs: [q, nz]
+constants: {U0: 100.0}
+parameters:
+  Z_w: {value: -1.2, unit: 1/s}
+  M_w: -0.05
+  M_q: {value: -1.5, unit: 1/s}
+  Z_de: -8.0
+  M_de: -6.0
+F:
+  w: {w: Z_w, q: U0}
+  q: {w: M_w, q: M_q}
+G:
+  w: {elevator: Z_de}
+  q: {elevator: M_de}
+H0:
+  q: {q: 1}
+H1:
+  nz: {w: -0.10197}
+H0_placeholder: {}
+""".replace("H0_placeholder: {}\n", "")
+
+
+def test_ident_structure_fit_output_error_and_verification(tmp_path):
+    """A short-period structure file: the state-space fit and output error recover the truth
+    of noisy simulated data (within 3 CR bounds, regression check of the CLI plumbing) and the
+    held-out doublet verifies with TIC well inside the 0.25 guideline."""
+    from flexflight.identify.model_structure_file import loads_model_structure
+    from flexflight.simulate.inputs import doublet
+
+    truth = loads_model_structure(STRUCTURE, "truth.yaml")
+    dt = 0.02
+    sweep_t = np.arange(0.0, 90.0, dt)
+    sweep = np.radians(1.0) * log_sweep(sweep_t, 1.0, 0.3, 12.0, 0.0, 90.0, fade=3.0)
+    pulse_t = np.arange(0.0, 15.0, dt)
+    pulse = np.radians(2.0) * doublet(pulse_t, 1.0, 1.0, 1.0)
+    u = np.concatenate([sweep, pulse])
+    times = np.arange(u.size) * dt
+    y = np.vstack(
+        [
+            truth.simulate(None, sweep_t, sweep[:, None])[0],
+            truth.simulate(None, pulse_t, pulse[:, None])[0],
+        ]
+    )
+    rng = np.random.default_rng(3)
+    y = y + rng.standard_normal(y.shape) * 0.02 * y.std(axis=0)
+    log = tmp_path / "log.csv"
+    pd.DataFrame({"time": times, "elevator": u, "q": y[:, 0], "nz": y[:, 1]}).to_csv(
+        log, index=False
+    )
+    start = tmp_path / "start.yaml"
+    start.write_text(
+        STRUCTURE.replace("-1.2", "-1.5").replace("-0.05", "-0.07").replace("-6.0", "-4.5")
+    )
+    out = tmp_path / "ident.html"
+    split = f"{sweep_t[-1] + dt / 2:.3f}"
+    result = runner.invoke(
+        app,
+        ["ident", str(log), "--input", "elevator", "--output", "q,nz", "--frequencies",
+         "0.3:15:80", "--windows", "15,30,45", "--maneuver", f"sweep=0:{split}",
+         "--maneuver", f"doublet={split}:{times[-1]:.3f}", "--verify", "doublet",
+         "--structure", str(start), "--output-error", "--out", str(out), "--json"],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["maneuvers"] == {"identified": ["sweep"], "verified": ["doublet"]}
+    values = truth.values
+    for key in ("state_space", "output_error"):
+        block = data[key]["parameters"]
+        for name, true in zip(truth.parameter_names, values, strict=True):
+            bound = block[name].get("cramer_rao_corrected", block[name]["cramer_rao"])
+            assert abs(block[name]["value"] - true) < 3 * bound + 1e-3 * abs(true), (key, name)
+    assert data["verification"]["theil"] < 0.1
+    assert out.exists() and out.stat().st_size > 10_000
+
+
+def test_ident_errors_name_the_option(tmp_path):
+    log = tmp_path / "log.csv"
+    pd.DataFrame({"time": [0.0, 0.1, 0.2], "u": [0, 1, 0], "y": [0, 1, 0]}).to_csv(log, index=False)
+    result = runner.invoke(
+        app, ["ident", str(log), "--input", "u", "--output", "y", "--maneuver", "bad=3:1"]
+    )
+    assert result.exit_code != 0
+    assert "--maneuver 'bad=3:1'" in str(result.exception)
+    result = runner.invoke(app, ["ident", str(log), "--input", "u", "--output", "y",
+                                 "--output-error"])  # fmt: skip
+    assert "--output-error needs --structure" in str(result.exception)

@@ -217,3 +217,17 @@ def test_flight_data_entry_point_joins_named_maneuvers() -> None:
         estimate_frequency_response_from_data(data, ["elevator"], ["y"], omega, [20.0])
     with pytest.raises(ModelError, match="sweep_3"):
         estimate_frequency_response_from_data(data, ["u"], ["y"], omega, [20.0], ["sweep_3"])
+
+
+def test_single_segment_window_is_refused_and_noise_free_composite_is_finite() -> None:
+    """One segment makes γ² ≡ 1 (no averaging), so it is refused; noise-free data give
+    ε_r = 0 in every window, which the composite must survive (weights floored)."""
+    dt = 0.02
+    t = np.arange(0.0, 90.0, dt)
+    u = np.random.default_rng(0).standard_normal(t.size)
+    y = signal.lfilter([0.1], [1.0, -0.9], u)
+    omega = np.geomspace(1.0, 15.0, 12)
+    with pytest.raises(IdentificationError, match="fits 1 segment"):
+        estimate_frequency_response(t, {"u": u}, {"y": y}, omega, [20.0, 80.0])
+    composite = estimate_frequency_response(t, {"u": u}, {"y": y}, omega, [20.0, 40.0])
+    assert np.all(np.isfinite(composite.pair("y", "u")))
