@@ -134,15 +134,13 @@ class EstimatedFrequencyResponse:
 
     def pair(self, output: str, input: str) -> ComplexArray:
         """The response ``output/input`` over frequency."""
-        return self.response[
-            self._index(self.output_names, output), self._index(self.input_names, input)
-        ]
+        i, j = self._index(self.output_names, output), self._index(self.input_names, input)
+        return np.asarray(self.response[i, j], dtype=np.complex128)
 
     def pair_coherence(self, output: str, input: str) -> FloatArray:
         """The coherence of ``output/input`` over frequency [-]."""
-        return self.coherence[
-            self._index(self.output_names, output), self._index(self.input_names, input)
-        ]
+        i, j = self._index(self.output_names, output), self._index(self.input_names, input)
+        return np.asarray(self.coherence[i, j], dtype=float)
 
     @staticmethod
     def _index(names: tuple[str, ...], name: str) -> int:
@@ -259,7 +257,7 @@ def _detrend(values: FloatArray, times: FloatArray) -> FloatArray:
     """Remove the least-squares mean and linear drift from each column."""
     basis = np.column_stack([np.ones_like(times), times - times.mean()])
     coefficients, *_ = np.linalg.lstsq(basis, values, rcond=None)
-    return values - basis @ coefficients
+    return np.asarray(values - basis @ coefficients, dtype=float)
 
 
 def _window_spectra(
@@ -325,7 +323,12 @@ def _responses(
         ).clip(0.0, 1.0)
     with np.errstate(divide="ignore"):
         error = np.sqrt(1.0 - partial) / (np.sqrt(partial) * np.sqrt(2.0 * n_effective[..., None]))
-    return response, partial, multiple, error
+    return (
+        np.asarray(response, dtype=np.complex128),
+        partial,
+        np.asarray(multiple, dtype=float),
+        np.asarray(error, dtype=float),
+    )
 
 
 def _transpose(values: NDArray[np.generic]) -> NDArray[np.generic]:
