@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from types import MappingProxyType
 
 import numpy as np
 from numpy.typing import NDArray
@@ -79,11 +80,15 @@ class BuildupStep:
 
 @dataclass(frozen=True)
 class BuildupResult:
-    """All steps of :func:`mode_buildup`, in order (``steps[0]`` is the rigid model)."""
+    """All steps of :func:`mode_buildup`, in order (``steps[0]`` is the rigid model).
+
+    ``times`` maps each maneuver to its sample times [s], the rows of the step residuals.
+    """
 
     parameter_names: tuple[str, ...]
     fitted_outputs: tuple[str, ...]
     steps: tuple[BuildupStep, ...]
+    times: Mapping[str, FloatArray]
 
     def series(self, name: str) -> tuple[FloatArray, FloatArray]:
         """(estimates, CR bounds) of parameter ``name`` over the steps, shape (n_steps,)."""
@@ -213,7 +218,8 @@ def mode_buildup(
         if progress is not None:
             tic = ", ".join(f"{o} {v:.3f}" for o, v in step.theil.items())
             progress(f"{label}: J = {step.cost:.2f}, TIC {tic}, {result.message}")
-    return BuildupResult(names, fitted, tuple(steps))
+    times = MappingProxyType({r.name: r.times for r in records})
+    return BuildupResult(names, fitted, tuple(steps), times)
 
 
 def _carried(system: System, names: tuple[str, ...]) -> dict[str, float]:
