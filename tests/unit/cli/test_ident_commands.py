@@ -132,3 +132,28 @@ def test_ident_errors_name_the_option(tmp_path):
     result = runner.invoke(app, ["ident", str(log), "--input", "u", "--output", "y",
                                  "--output-error"])  # fmt: skip
     assert "--output-error needs --structure" in str(result.exception)
+
+
+def test_compat_recovers_a_rate_bias_from_attitudes(tmp_path):
+    """Attitudes integrated from known rates; the logged q carries a 0.01 rad/s bias (closed
+    form: the Euler kinematics are exact, so the estimate matches to the integration error)."""
+    from flexflight.identify.compatibility import euler_attitudes
+
+    times = np.arange(0.0, 20.0, 0.02)
+    p = 0.1 * np.sin(0.7 * times)
+    q = 0.05 * np.cos(0.4 * times)
+    r = 0.02 * np.sin(0.3 * times)
+    phi, theta = euler_attitudes(times, p, q, r, 0.05, 0.03)
+    log = tmp_path / "log.csv"
+    frame = {"time": times, "p": p, "q_meas": q + 0.01, "r": r, "phi": phi, "theta": theta}
+    pd.DataFrame(frame).to_csv(log, index=False)
+    out = tmp_path / "compat.html"
+    result = runner.invoke(
+        app,
+        ["compat", str(log), "--channels", "p,q=q_meas,r,phi,theta", "--out", str(out),
+         "--json"],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert abs(data["parameters"]["q_bias"]["value"] - 0.01) < 1e-4
+    assert out.exists()
