@@ -19,7 +19,7 @@ test: $(STAMP)
 	$(BIN)/ruff check src tests bench docs/examples
 	$(BIN)/mypy
 	$(BIN)/lint-imports
-	$(BIN)/pytest -n 2
+	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/pytest -n 2
 
 bench: $(STAMP)
 	$(BIN)/python bench/realtime.py --write docs/performance.md

@@ -491,12 +491,26 @@ def _dominant(shapes: FloatArray, size: float) -> FloatArray:
     """
     translations = shapes[:, :3].reshape(-1, shapes.shape[-1])
     rotations = shapes[:, 3:].reshape(-1, shapes.shape[-1])
-    columns = np.arange(shapes.shape[-1])
-    largest_t = translations[np.argmax(np.abs(translations), axis=0), columns]
-    largest_r = rotations[np.argmax(np.abs(rotations), axis=0), columns]
+    largest_t = _first_largest(translations)
+    largest_r = _first_largest(rotations)
     no_translation = np.abs(largest_t) <= 1e-9 * size * np.abs(largest_r)
     dominant: FloatArray = np.where(no_translation, largest_r, largest_t)
     return dominant
+
+
+def _first_largest(components: FloatArray, tie: float = 1e-6) -> FloatArray:
+    """Per column the largest |value|, signed like the first component (in node order)
+    within ``tie`` of it.
+
+    Mirror-image nodes of a symmetric structure carry equal magnitudes; taking the sign of
+    the first of the near-ties, not of whichever round-off makes larger, keeps the sign of
+    every mode the same whatever the BLAS (threads, vendor) that solved the eigenproblem.
+    """
+    magnitude = np.abs(components)
+    largest = magnitude.max(axis=0)
+    first = np.argmax(magnitude >= (1.0 - tie) * largest, axis=0)
+    chosen: FloatArray = np.sign(components[first, np.arange(components.shape[1])]) * largest
+    return chosen
 
 
 def _mirror_partners(positions: FloatArray, size: float) -> NDArray[np.int64] | None:
