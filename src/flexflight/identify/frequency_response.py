@@ -49,6 +49,10 @@ MIN_PERIODS_PER_WINDOW = 2.0
 """A window of length T_win resolves ω >= 2π·2/T_win (two periods per window, CIFER practice)."""
 
 
+MODE_BAND = 5.0
+"""Half-width, in units of ζ ω_n, of the band around a declared mode where the window rule
+is enforced in the composite (the half-power band is ±ζ ω_n)."""
+
 VARIANCE_FLOOR = 1e-12
 """Smallest ε_r² [-] used in the composite weights (noise-free data have ε_r = 0)."""
 
@@ -331,6 +335,28 @@ def _responses(
     )
 
 
+def _rule_weights(
+    weights: FloatArray,
+    lengths: FloatArray,
+    omega: FloatArray,
+    modes: Sequence[tuple[float, float]],
+) -> FloatArray:
+    """Composite weights (n_win, n_y, n_ω) without windows too short for a nearby mode.
+
+    Within ``MODE_BAND`` ζ ω_n of each mode, windows shorter than 11/(ζ ω_n) get weight 0
+    when at least one window meets the rule (else all are kept and the caller warns).
+    """
+    out = np.array(weights)
+    for damping, natural_frequency in modes:
+        required = minimum_window_length(damping, natural_frequency)
+        short = lengths < required
+        if short.all() or not short.any():
+            continue
+        near = np.abs(omega - natural_frequency) <= MODE_BAND * damping * natural_frequency
+        out[np.ix_(short, np.arange(out.shape[1]), near)] = 0.0
+    return out
+
+
 def _transpose(values: NDArray[np.generic]) -> NDArray[np.generic]:
     """(n_y, n_ω, n_u) → (n_y, n_u, n_ω)."""
     return np.moveaxis(values, -1, 1)
@@ -366,9 +392,12 @@ def estimate_frequency_response(
     window
         Taper: ``"hann"`` or ``"cosine"`` (see :func:`taper`).
     modes
-        Lightly damped modes (ζ [-], ω_n [rad/s]) the data should resolve; a
-        :class:`WindowLengthWarning` is issued and ``window_check_passed`` is False when the
-        longest window is shorter than ``11/(ζ ω_n)`` (seed 002 eq. 2).
+        Lightly damped modes (ζ [-], ω_n [rad/s]) the data should resolve. Near each mode
+        (|ω − ω_n| <= 5 ζ ω_n) the composite gives no weight to windows shorter than
+        ``11/(ζ ω_n)`` (seed 002 eq. 2): their resolution bias flattens the peak and
+        over-predicts the damping (seed 002 Table 3), which their lower random error would
+        otherwise hide. A :class:`WindowLengthWarning` is issued and ``window_check_passed``
+        is False when even the longest window is shorter.
 
     Returns
     -------
@@ -455,6 +484,7 @@ def estimate_frequency_response(
     variance = np.maximum(variance, VARIANCE_FLOOR)
     with np.errstate(divide="ignore"):
         weights = np.where(resolved[:, None, :], 1.0 / variance, 0.0)  # (n_win, n_y, n_ω)
+    weights = _rule_weights(weights, lengths, omega, modes)
     total = weights.sum(axis=0)
     good = total > 0
     normalized = np.divide(weights, total, out=np.zeros_like(weights), where=good[None])

@@ -231,3 +231,28 @@ def test_single_segment_window_is_refused_and_noise_free_composite_is_finite() -
         estimate_frequency_response(t, {"u": u}, {"y": y}, omega, [20.0, 80.0])
     composite = estimate_frequency_response(t, {"u": u}, {"y": y}, omega, [20.0, 40.0])
     assert np.all(np.isfinite(composite.pair("y", "u")))
+
+
+def test_declared_mode_keeps_short_windows_out_of_the_composite_near_its_peak() -> None:
+    """Resolution bias (Bendat & Piersol: ε_b ≈ −(B_e/B_r)²/3) flattens a lightly damped peak
+    in short windows; their smaller random error gives them the most weight in the composite.
+    With the mode declared, windows shorter than 11/(ζω) (seed 002 eq. 2; 110 s here) are left
+    out near the peak, so the composite peak is closer to the exact one."""
+    zeta, wn, dt = 0.05, 2.0, 0.05
+    t = np.arange(0.0, 900.0, dt)
+    rng = np.random.default_rng(1)
+    u = signal.lfilter(*signal.butter(2, 0.3), rng.standard_normal(t.size))
+    plant = signal.StateSpace([[0.0, 1.0], [-(wn**2), -2 * zeta * wn]], [[0.0], [wn**2]],
+                              [[1.0, 0.0]], [[0.0]])  # fmt: skip
+    y = signal.lsim(plant, u, t)[1]
+    y = y + 0.05 * np.std(y) * rng.standard_normal(y.size)
+    omega = np.array([wn])
+    exact = np.abs(1.0 / (2 * zeta))  # |H(jω_n)| = 1/(2ζ)
+    lengths = [15.0, 30.0, 150.0]
+    plain = estimate_frequency_response(t, {"u": u}, {"y": y}, omega, lengths)
+    ruled = estimate_frequency_response(t, {"u": u}, {"y": y}, omega, lengths, modes=[(zeta, wn)])
+    error_plain = abs(abs(plain.pair("y", "u")[0]) - exact) / exact
+    error_ruled = abs(abs(ruled.pair("y", "u")[0]) - exact) / exact
+    assert error_plain > 0.05  # measured: composite 25 % low (the 15 s window alone 61 %)
+    assert error_ruled < error_plain / 3
+    assert ruled.window_check_passed
