@@ -73,7 +73,7 @@ def parameter_evolution(
     axes[-1].plot(steps, costs, "s-", color="C2")
     axes[-1].set_ylabel("cost J [-]")
     axes[-1].grid(True, alpha=0.3)
-    axes[-1].set_xticks(steps, [step.label for step in result.steps])
+    axes[-1].set_xticks(steps, [step.label for step in result.steps], rotation=30, ha="right")
     axes[-1].set_xlabel("build-up step")
     fig.suptitle(title)
     return fig

@@ -1,0 +1,142 @@
+"""Figures and numbers of docs/flexible-identification.md (seed 000's mode build-up).
+
+Run: ``OPENBLAS_NUM_THREADS=1 python docs/examples/mode_buildup_figures.py`` (about three
+minutes on two cores). Writes into ``docs/figures/``: the parameter evolution over the build-up
+(seed 000 Fig. 5 analogue) without and with turbulence, and the residuals of the rigid and the
+final model; prints the tables of the page.
+
+Truth: Waszak–Schmidt with all four modes dynamic, RK4 at 5 ms, 150 m/s at 3000 m; two 6 s
+records at 50 Hz (3-2-1-1 and doublet of 1.5° elevator) through a first-order actuator
+(τ = 0.05 s, surface position measured), white noise on q, θ, n_z, α. Estimated: CZα, Cmα,
+Cmq, Cmδe from 20 % off the truth. Build-up: rigid, the four modes quasi-static one by one,
+then dynamic one by one. The same records with light Dryden turbulence (u and w gusts,
+unmeasured) go through rigid and + quasi-static mode1.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.signal import lfilter
+
+from flexflight import RK4, TrimCondition, build_system, catalog, simulate, trim
+from flexflight.assembly.system import System
+from flexflight.identify.aircraft_model import read_derivatives
+from flexflight.identify.mode_buildup import BuildupResult, mode_buildup
+from flexflight.identify.parameterized_model import ManeuverRecord
+from flexflight.report.buildup_plots import parameter_evolution, residual_figure
+from flexflight.report.plots import save_figure
+from flexflight.simulate.disturbances import turbulence
+from flexflight.simulate.inputs import doublet, three_two_one_one
+from flexflight.trim import TrimPoint
+
+FloatArray = NDArray[np.float64]
+
+FIGURES = Path(__file__).resolve().parents[1] / "figures"
+SPEED, ALTITUDE = 150.0, 3000.0
+CONDITION = TrimCondition.level(speed=SPEED, altitude=ALTITUDE)
+PARAMETERS = ("CZ:alpha", "Cm:alpha", "Cm:q", "Cm:control:elevator")
+OUTPUTS = ("q", "theta", "nz", "alpha")
+UNITS = {"q": "rad/s", "theta": "rad", "nz": "g", "alpha": "rad"}
+NOISE = np.array([np.radians(0.1), np.radians(0.05), 0.005, np.radians(0.05)])
+FINE, SAMPLE, DURATION, ACTUATOR_LAG = 0.005, 0.02, 6.0, 0.05
+AMPLITUDE = np.radians(1.5)
+MODES = ("mode1", "mode2", "mode3", "mode4")
+
+
+def record(
+    truth: System, point: TrimPoint, name: str, command: FloatArray, seed: int, gusts: bool
+) -> ManeuverRecord:
+    """Truth response to a command through the actuator, sampled with sensor noise."""
+    times = np.arange(0.0, DURATION + FINE / 2, FINE)
+    decay = np.exp(-FINE / ACTUATOR_LAG)
+    position = lfilter([1 - decay], [1, -decay], command)
+    inputs = {"elevator": position}
+    if gusts:
+        gust = turbulence(times, SPEED, ALTITUDE, "light", seed=seed)
+        inputs |= {k: gust[k] for k in ("gust_u", "gust_w")}
+    history = simulate(truth, point, DURATION, inputs, method=RK4(FINE), limits=False)
+    kept = np.arange(0, times.size, round(SAMPLE / FINE))
+    outputs = np.column_stack([history.signal(o)[kept] for o in OUTPUTS])
+    outputs += np.random.default_rng(seed).normal(0.0, 1.0, outputs.shape) * NOISE
+    return ManeuverRecord(name, times[kept], position[kept, None], outputs, ("elevator",), OUTPUTS)
+
+
+def campaign(truth: System, point: TrimPoint, gusts: bool) -> list[ManeuverRecord]:
+    """The 3-2-1-1 and the doublet."""
+    fine = np.arange(0.0, DURATION + FINE / 2, FINE)
+    return [
+        record(truth, point, "3211", three_two_one_one(fine, AMPLITUDE, 1.0, 0.5), 1, gusts),
+        record(truth, point, "doublet", doublet(fine, -AMPLITUDE, 1.0, 1.0), 2, gusts),
+    ]
+
+
+def estimate_table(result: BuildupResult, truth: dict[str, float]) -> str:
+    """Markdown: estimate ± CR per step and derivative, and the gap to the truth in bounds."""
+    header = "| step | " + " | ".join(PARAMETERS) + " |"
+    lines = [header, "|---|" + "---:|" * len(PARAMETERS)]
+    lines.append("| truth | " + " | ".join(f"{truth[n]:.4f}" for n in PARAMETERS) + " |")
+    for step in result.steps:
+        cells = []
+        for name in PARAMETERS:
+            value, bound = step.estimate[name], step.cramer_rao[name]
+            cells.append(f"{value:.4f} ± {bound:.4f} ({(value - truth[name]) / bound:+.1f} σ)")
+        lines.append(f"| {step.label} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def main() -> None:
+    """Run both build-ups, write the figures and print the tables."""
+    begin = time.perf_counter()
+    aircraft = catalog.load("waszak-schmidt")
+    truth_system = build_system(aircraft)
+    point = trim(truth_system, CONDITION)
+    truth = read_derivatives(truth_system, PARAMETERS)
+    start = {name: 1.2 * value for name, value in truth.items()}
+    clock = time.perf_counter()
+
+    def progress(message: str) -> None:
+        print(f"{time.perf_counter() - clock:7.1f} s  {message}", flush=True)
+
+    runs = {
+        "calm": (campaign(truth_system, point, gusts=False), MODES, MODES),
+        "light turbulence": (campaign(truth_system, point, gusts=True), ("mode1",), ()),
+    }
+    print(f"truth simulation {time.perf_counter() - begin:.1f} s")
+    results = {}
+    for label, (records, modes, dynamic) in runs.items():
+        results[label] = mode_buildup(
+            aircraft,
+            None,
+            CONDITION,
+            records,
+            PARAMETERS,
+            modes,
+            inputs=("elevator",),
+            outputs=OUTPUTS,
+            dynamic=dynamic,
+            start=start,
+            max_iterations=15,
+            progress=progress,
+        )
+        print(f"\n## {label}\n\n{estimate_table(results[label], truth)}\n")
+        print(results[label].table() + "\n")
+    title = "Waszak–Schmidt, 150 m/s at 3000 m, 3-2-1-1 + doublet"
+    calm, gusty = results["calm"], results["light turbulence"]
+    save_figure(parameter_evolution(calm, truth, title=title), FIGURES / "buildup_evolution")
+    save_figure(
+        parameter_evolution(gusty, truth, title=f"{title}, light turbulence (unmeasured)"),
+        FIGURES / "buildup_turbulence_evolution",
+    )
+    save_figure(
+        residual_figure(calm, title=f"{title}: residuals", units=UNITS),
+        FIGURES / "buildup_residuals",
+    )
+    print(f"total {time.perf_counter() - begin:.1f} s")
+
+
+if __name__ == "__main__":
+    main()
