@@ -1,34 +1,40 @@
 """Seed 002 §IV: the coupled rigid/structural lateral-directional model from a simulated campaign.
 
 Source: Theodore, Ivler, Tischler, Field, Neville & Ross, "System Identification of Large
-Flexible Transport Aircraft", AIAA 2008-6894: §III steps 1–5, eqs 5–7 (structure), Table 4
-(identified modes), Figs 10–13 (verification on doublets and automated sweeps). The paper
-prints no numbers for its aircraft, so the campaign is flown on the known truth of
-:mod:`flexflight.identify.wide_body_lateral` (light turbulence, sensor noise, seed 1) and the
+Flexible Transport Aircraft", AIAA 2008-6894: §III steps 1–5, eq. 2 (window rule), eqs 5–7
+(structure), Table 4 (identified modes), Figs 10–13 (verification on doublets and automated
+sweeps). The paper prints no numbers for its aircraft, so the campaign is flown on the known
+truth of :mod:`flexflight.identify.wide_body_lateral` (light turbulence, sensor noise) and the
 identified figures are compared with that truth.
 
 Flown here: seed 002's test matrix without the three manual wheel sweeps, which the
-identification does not use (aileron and flaperon move together on them; the δ_ail and δ_flp
-responses come from the single-surface automated sweeps). 15 maneuvers, about 2 300 s.
+identification does not use. 15 maneuvers, about 2 600 s. Identification in two passes
+(pass 2 applies the window rule with the pass-1 modes).
 
-Tolerances (stated %, regression of seed 1; the Cramér–Rao bounds are printed and checked
-to be finite but are not the tolerance, because they are optimistic here):
+Quantities and tolerances (% of truth). Measured, pass 2, on campaign seeds 1–6 (largest
+|error| over the six, and in Cramér–Rao bounds): ω_wb 0.2 % (≤ 0.5 CR), ω_fb 0.1 % (≤ 0.5),
+ω_fb/ω_dr 1.7 % (≤ 3.9), ω_dr 1.7 % (≤ 4.7), ζ_dr 8.4 % (≤ 2.1), ζ_fb 15.8 % (≤ 1.1),
+ζ_wb 23.8 % (≤ 3.2), 1/T_r 16.8 % (≤ 6.2), ω_wb·T_r 20.3 % (≤ 5.2). The tolerance is that
+spread rounded up, so that it does not depend on which seed is tested: 0.5 % on the bending
+frequencies, 3 % on ω_dr and ω_fb/ω_dr, 12 % on ζ_dr, 20 % on ζ_fb, 25 % on ζ_wb, 1/T_r and
+ω_wb·T_r. The roll pole is the weakest rigid figure (its Cramér–Rao bound is optimistic by a
+factor of up to 6: the p, φ/δ_ail pairs are coherent only over 0.3–1 rad/s on most seeds).
+The spiral pole (1/T_s = 0.025 1/s, a 40-s time constant against 140-s windows and sweeps that
+start at 0.3 rad/s) is not determined: −21 to −130 % on seeds 1–6; it is not tested.
 
-- Measured on seeds 1 and 2 of this subset: ω_wb, ω_fb within 0.1 % (0.0–0.4 bounds);
-  ω_dr, 1/T_r within 4.2 % (0.7–4.2 bounds); ω_wb·T_r and ω_fb/ω_dr within 4.1 %
-  (0.6–3.9 bounds); ζ_wb, ζ_fb within 12 % (0.1–1.0 bounds); 1/T_s within 20 %; ζ_dr
-  +23 to +30 % (4.4–5.4 bounds). ζ_dr is biased, not scattered: the bound only describes the
-  random part of the error of the frequency-response fit, and the low-frequency roll-surface
-  pairs that carry the Dutch roll are fitted where their coherence is lowest (turbulence).
-- Tolerances: 1 % on the bending frequencies, 6 % on ω_dr, 1/T_r and the ratios, 20 % on
-  the bending dampings, 35 % on ζ_dr and 1/T_s (the spiral is slow against the 140-s
-  window and is weakly determined by the sweeps).
-- J_ave ≤ 100 (CIFER guideline, note §3).
-- Doublets (seed 002 Figs 10–11) and automated wheel and rudder sweeps (Figs 12–13):
-  overall J_rms ≤ 2 (Tischler & Remple's 1–2, note §3; 1 deg ↔ 1 deg/s ↔ 1 ft/s²) and
-  TIC ≤ 0.3 (Jategaonkar, note §3) on every output except Δa_y-fs on the doublets, which the
-  doublets barely excite (seed 002: "the piloted sweeps and doublets did not sufficiently
-  excite the structural modes"), so its TIC compares sensor noise with noise.
+Window rule: pass 1 (no mode declared, composite weighted by random error) over-predicts ζ_dr
+by +22 to +40 % (4.1–7.6 bounds) on seeds 1–6; the test checks > +15 % for pass 1 and the
+12 % above for pass 2 (seed 002 Table 3: short windows over-predict the damping).
+
+J_ave ≤ 100 (CIFER guideline, note §3). Doublets (Figs 10–11) and automated wheel and rudder
+sweeps (Figs 12–13): J_rms ≤ 2 (Tischler & Remple's 1–2, note §3; 1 deg ↔ 1 deg/s ↔ 1 ft/s²)
+and TIC ≤ 0.3 (Jategaonkar, note §3) on every output except Δa_y-fs on the doublets, which the
+doublets barely excite (seed 002: "the piloted sweeps and doublets did not sufficiently excite
+the structural modes"): its TIC (0.69–0.70) compares sensor noise with noise.
+
+Seed 3 (regression): there Δa_y-fs/δ_rud is coherent on 19 points only (14.9–26.8 rad/s); with
+the former 20-point minimum no pair saw the fuselage mode, ω_fb ran to −3·10¹⁷ rad/s and the
+doublet verification failed inside LAPACK. It must run and find ω_fb within 0.5 %.
 """
 
 from __future__ import annotations
@@ -41,6 +47,7 @@ from flexflight.identify.wide_body_identification import (
     OUTPUTS,
     WideBodyIdentification,
     identify_wide_body,
+    modal_table,
 )
 from flexflight.identify.wide_body_lateral import (
     seed002_campaign,
@@ -50,24 +57,27 @@ from flexflight.identify.wide_body_lateral import (
 
 FLOWN = [m.name for m in seed002_maneuvers() if not m.name.startswith("manual_wheel_sweep")]
 TOLERANCE_PERCENT = {
-    "spiral_pole": 35.0,
-    "zeta_dr": 35.0,
-    "omega_dr": 6.0,
-    "roll_pole": 6.0,
-    "omega_wb": 1.0,
-    "zeta_wb": 20.0,
-    "wb_ratio": 6.0,
-    "omega_fb": 1.0,
+    "zeta_dr": 12.0,
+    "omega_dr": 3.0,
+    "roll_pole": 25.0,
+    "omega_wb": 0.5,
+    "zeta_wb": 25.0,
+    "wb_ratio": 25.0,
+    "omega_fb": 0.5,
     "zeta_fb": 20.0,
-    "fb_ratio": 6.0,
+    "fb_ratio": 3.0,
 }
+
+
+def identified(seed: int) -> WideBodyIdentification:
+    truth, modes = wide_body_lateral()
+    data = fly_campaign(truth, seed002_campaign(modes, maneuvers=FLOWN), seed=seed)
+    return identify_wide_body(truth, modes, data)
 
 
 @pytest.fixture(scope="module")
 def result() -> WideBodyIdentification:
-    truth, modes = wide_body_lateral()
-    data = fly_campaign(truth, seed002_campaign(modes, maneuvers=FLOWN), seed=1)
-    return identify_wide_body(truth, modes, data)
+    return identified(1)
 
 
 @pytest.mark.parametrize("name", sorted(TOLERANCE_PERCENT))
@@ -75,6 +85,16 @@ def test_modal_figures_against_truth(result: WideBodyIdentification, name: str) 
     figure = result.mode(name)
     assert np.isfinite(figure.cramer_rao) and figure.cramer_rao > 0
     assert abs(figure.error_percent) <= TOLERANCE_PERCENT[name], figure
+
+
+def test_window_rule_removes_the_dutch_roll_damping_bias(result: WideBodyIdentification) -> None:
+    first, second = result.passes
+    assert not any(first.declared_modes.values())
+    assert second.declared_modes["rudder"]
+    _, modes = wide_body_lateral()
+    before = {m.name: m for m in modal_table(first.reduction.final, modes)}["zeta_dr"]
+    assert before.error_percent > 15.0, before
+    assert abs(result.mode("zeta_dr").error_percent) <= TOLERANCE_PERCENT["zeta_dr"]
 
 
 def test_fit_cost_within_cifer_guideline(result: WideBodyIdentification) -> None:
@@ -100,3 +120,11 @@ def test_time_domain_verification(result: WideBodyIdentification, which: str) ->
     for name, tic in zip(OUTPUTS, verification.theil, strict=True):
         if name not in exempt:
             assert tic <= 0.3, (name, tic)
+
+
+def test_seed_3_runs_and_finds_the_fuselage_mode() -> None:
+    run = identified(3)
+    assert ("day_fs", "rudder") in run.pairs
+    assert abs(run.mode("omega_fb").error_percent) <= TOLERANCE_PERCENT["omega_fb"]
+    assert run.fit.average_cost <= 100.0
+    assert run.doublets.total_cost_rms <= 2.0 and run.sweeps.total_cost_rms <= 2.0

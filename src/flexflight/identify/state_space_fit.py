@@ -296,6 +296,29 @@ def _pair_data(
     return data, skipped
 
 
+def _check_finite(
+    structure: LinearStructure,
+    names: tuple[str, ...],
+    theta: FloatArray,
+    residuals: FloatArray,
+    stage: str,
+) -> None:
+    """Raise :class:`IdentificationError` when the weighted errors at θ are not finite."""
+    if np.all(np.isfinite(residuals)) and np.all(np.isfinite(theta)):
+        return
+    values = dict(zip(names, theta.tolist(), strict=True))
+    try:
+        eigenvalues = np.array2string(
+            np.sort_complex(np.linalg.eigvals(structure.matrices(theta).A[0])), precision=4
+        )
+    except np.linalg.LinAlgError:
+        eigenvalues = "not computable"
+    raise IdentificationError(
+        f"the {stage} model produced non-finite frequency responses (an unstable or "
+        f"singular model): eigenvalues {eigenvalues}; parameters {values}"
+    )
+
+
 def fit_state_space(
     structure: LinearStructure,
     frf: EstimatedFrequencyResponse,
@@ -376,6 +399,7 @@ def fit_state_space(
         return np.asarray(((values[: theta.size] - values[theta.size :]) / (2 * step[:, None])).T)
 
     theta = start
+    _check_finite(structure, names, theta, residuals(theta[None])[0], "starting")
     evaluations = 0
     for _ in range(1 + restarts):
         solution = least_squares(
@@ -391,6 +415,7 @@ def fit_state_space(
         )
         theta = np.asarray(solution.x, dtype=float)
         evaluations += int(solution.nfev)
+    _check_finite(structure, names, theta, residuals(theta[None])[0], "fitted")
     accuracy = parameter_accuracy(jacobian(theta), theta)
     responses = model(theta[None])
     pair_fits = tuple(

@@ -39,6 +39,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from flexflight.errors import IdentificationError
+from flexflight.identify.linear_structure import LinearStructure
 from flexflight.identify.parameterized_model import ManeuverRecord, ParameterizedModel
 
 FloatArray = NDArray[np.float64]
@@ -217,9 +218,26 @@ class Verification:
         }
 
 
+def _eigenvalue_text(model: ParameterizedModel, theta: FloatArray) -> str:
+    """``"; eigenvalues [...]"`` of a model that has a linear structure, else ``""``."""
+    structure = getattr(model, "structure", None)
+    if not isinstance(structure, LinearStructure):
+        return ""
+    eigenvalues = np.linalg.eigvals(structure.matrices(theta).A[0])
+    return f"; eigenvalues {np.array2string(np.sort_complex(eigenvalues), precision=4)}"
+
+
 def _simulate(model: ParameterizedModel, theta: FloatArray, record: ManeuverRecord) -> FloatArray:
     initial = np.zeros((1, len(model.initial_names)))
-    return np.asarray(model.simulate(theta[None], initial, record)[0])
+    with np.errstate(over="ignore", invalid="ignore"):
+        outputs = np.asarray(model.simulate(theta[None], initial, record)[0])
+    if not np.all(np.isfinite(outputs)):
+        raise IdentificationError(
+            f"maneuver {record.name!r}: the identified model is unstable or produced "
+            f"non-finite outputs over the {record.times[-1] - record.times[0]:.4g}-s record"
+            + _eigenvalue_text(model, theta)
+        )
+    return outputs
 
 
 def _verify_record(

@@ -33,7 +33,14 @@ flown by :func:`~flexflight.identify.simulated_campaign.fly_campaign` on the tru
 3. **Reduction.** :func:`~flexflight.identify.state_space_fit.reduce_structure` fixes
    insensitive or poorly determined parameters at 0 one at a time while J_ave rises by no
    more than 2. The modal frequencies and damping ratios are kept.
-4. **Verification.** :func:`~flexflight.identify.verification.verify` on the held-out wheel
+4. **Second pass (window rule).** Pass 1 weights the composite windows by random error
+   only, which favours the 20- and 40-s windows near the Dutch-roll peak although seed 002
+   eq. 2 asks for 11/(ζω) ≈ 90 s: ζ_dr comes out +22 to +40 % on campaign seeds 1–6. Pass 2
+   re-estimates the responses declaring the modes identified in pass 1 (the analyst applies
+   the guideline with the identified mode, seed 002 §III) to the sets of
+   :data:`MODE_SETS`, so windows shorter than the rule get no weight near each mode, and
+   re-fits and reduces again from the pass-1 estimate with every parameter free.
+5. **Verification.** :func:`~flexflight.identify.verification.verify` on the held-out wheel
    and pedal doublets and on the automated wheel and rudder sweeps. Errors are weighted so
    that 1 deg ↔ 1 deg/s ↔ 1 ft/s² (note §2.6).
 
@@ -46,7 +53,7 @@ bounds are propagated from the fit's covariance, ``σ_f² = ∇fᵀ C ∇f`` wit
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -80,10 +87,20 @@ OUTPUTS = ("beta", "p", "r", "phi", "ay", "daz_wt", "day_fs")
 """β, p, r, φ, a_y, Δa_z-wt, Δa_y-fs (seed 002 eq. 7)."""
 MODAL_SCALING = {"Phi_azwt1": 1.0, "Phi_ayf2": 1.0}
 """The Φ fixed per mode to define the modal coordinates (module text)."""
+MODE_SETS = {"dr": ("rudder",), "wb": ("aileron", "flaperon"), "fb": ("rudder",)}
+"""Sweep sets whose composites the window rule is applied to, per mode (pass 2): each
+bending mode to the sets of the surfaces that drive it in seed 002 eq. 6 (μ_wb-δail,
+μ_wb-δflp; μ_fb-δrud), the Dutch roll to the pedal set, where seed 002 Table 3 applies the
+rule (β/δ_rud) and whose 940 s of record hold six 140-s windows. Declaring the Dutch roll to
+the 360-s roll sets too brought β, r, a_y/δ_ail in as coherent pairs with J_l up to 400 and
+made the fit diverge on seed 5 (docs/wide-body-campaign.md)."""
 KEPT = ("omega_wb", "zeta_wb", "omega_fb", "zeta_fb")
 """Parameters the reduction never drops (a mode needs its frequency and damping)."""
-MIN_COHERENT_POINTS = 20
-"""Coherent estimation points (γ² ≥ 0.6) a pair's band needs for the pair to be fitted [-]."""
+MIN_COHERENT_POINTS = 15
+"""Coherent estimation points (γ² ≥ 0.6) a pair's band needs for the pair to be fitted [-]:
+15 points at 3 % spacing span a factor 1.6 in frequency, several half-power bands of the
+fuselage mode (±ζω = ±0.4 rad/s at 20 rad/s). With 20, Δa_y-fs/δ_rud (14.9–26.8 rad/s, 19
+points on seed 3) was left out and nothing observed the fuselage mode."""
 MAX_COHERENCE_GAP = 5
 """Incoherent points (≈ 3 % of frequency each) bridged inside one coherent band [-]."""
 FREQUENCIES = tuple(float(w) for w in np.geomspace(0.3, 40.0, 160))
@@ -139,6 +156,31 @@ class ModalFigure:
 
 
 @dataclass(frozen=True)
+class IdentificationPass:
+    """One pass of steps 1–3.
+
+    Parameters
+    ----------
+    declared_modes
+        (ζ, ω_n) declared to the composite windows [-, rad/s]; empty in pass 1.
+    surface_responses
+        Surface → the conditioned set its column was taken from.
+    frequency_response
+        The joined responses (δ_ail, δ_flp from the roll set, δ_rud from the pedal set).
+    frequency_ranges
+        Each fitted pair's coherent range (ω_min, ω_max) [rad/s].
+    reduction
+        The full fit first, then one fit per dropped parameter.
+    """
+
+    declared_modes: dict[str, tuple[tuple[float, float], ...]]
+    surface_responses: dict[str, EstimatedFrequencyResponse]
+    frequency_response: EstimatedFrequencyResponse
+    frequency_ranges: dict[Pair, tuple[float, float]]
+    reduction: StructureReduction
+
+
+@dataclass(frozen=True)
 class WideBodyIdentification:
     """Everything seed 002's steps produce for one campaign.
 
@@ -148,38 +190,56 @@ class WideBodyIdentification:
         The truth structure (with its gust input).
     start
         The fit structure at its starting values (gust removed, modal scaling fixed).
-    frequency_response
-        The joined responses of step 1 (δ_ail, δ_flp from the roll set, δ_rud from the
-        pedal set).
-    surface_responses
-        Surface → the conditioned set its column was taken from.
-    pairs
-        The fitted (output, input) pairs.
-    frequency_ranges
-        Each pair's coherent range (ω_min, ω_max) [rad/s].
-    reduction
-        Steps 2–3: the full fit first, then one fit per dropped parameter.
+    passes
+        Steps 1–3 once (no mode declared) or twice (pass 2 with the pass-1 modes declared
+        to the window rule); the last is the result.
     doublets, sweeps
         Step 4: verification on the doublets and on the automated wheel and rudder sweeps.
     modes
-        Table 4 analogue, in :data:`MODAL_NAMES` order.
+        Table 4 analogue of the last pass, in :data:`MODAL_NAMES` order.
     """
 
     truth: LinearStructure
     start: LinearStructure
-    frequency_response: EstimatedFrequencyResponse
-    surface_responses: dict[str, EstimatedFrequencyResponse]
-    pairs: tuple[Pair, ...]
-    frequency_ranges: dict[Pair, tuple[float, float]]
-    reduction: StructureReduction
+    passes: tuple[IdentificationPass, ...]
     doublets: Verification
     sweeps: Verification
     modes: tuple[ModalFigure, ...]
 
     @property
+    def result(self) -> IdentificationPass:
+        """The last pass."""
+        return self.passes[-1]
+
+    @property
+    def frequency_response(self) -> EstimatedFrequencyResponse:
+        """The joined responses of the last pass."""
+        return self.result.frequency_response
+
+    @property
+    def surface_responses(self) -> dict[str, EstimatedFrequencyResponse]:
+        """Surface → the conditioned set of the last pass its column was taken from."""
+        return self.result.surface_responses
+
+    @property
+    def frequency_ranges(self) -> dict[Pair, tuple[float, float]]:
+        """The fitted pairs' coherent ranges in the last pass [rad/s]."""
+        return self.result.frequency_ranges
+
+    @property
+    def pairs(self) -> tuple[Pair, ...]:
+        """The fitted (output, input) pairs of the last pass."""
+        return tuple(self.result.frequency_ranges)
+
+    @property
+    def reduction(self) -> StructureReduction:
+        """The last pass's reduction history."""
+        return self.result.reduction
+
+    @property
     def fit(self) -> StateSpaceFit:
         """The final (reduced) fit."""
-        return self.reduction.final
+        return self.result.reduction.final
 
     def mode(self, name: str) -> ModalFigure:
         """The modal figure called ``name``."""
@@ -419,55 +479,55 @@ def _maneuvers(data: FlightData, keep: Callable[[str], bool]) -> list[str]:
     return [m.name for m in data.maneuvers if keep(m.name)]
 
 
-def identify_wide_body(
-    truth: LinearStructure,
-    modes: WideBodyModes,
-    data: FlightData,
-    windows: Sequence[float] = WINDOWS,
-    spread: float = 0.3,
-    seed: int = 0,
-    max_cost_rise: float = 2.0,
-) -> WideBodyIdentification:
-    """Seed 002's steps 1–5 on a flown campaign (see the module text).
+def identification_sets(data: FlightData) -> dict[str, list[str]]:
+    """Maneuver names of the three sweep sets, the doublets and the verification sweeps.
 
-    Parameters
-    ----------
-    truth, modes
-        The truth and its modal figures (``wide_body_lateral()``).
-    data
-        The campaign (``fly_campaign(truth, seed002_campaign(modes), seed)``); it must hold
-        at least one roll-surface sweep, one pedal or rudder sweep and the doublets to verify.
-    windows
-        Composite window lengths T_win [s].
-    spread, seed
-        Starting values of the fit (:func:`fit_structure`).
-    max_cost_rise
-        Largest rise of J_ave accepted per reduction step [-].
-
-    Returns
-    -------
-    WideBodyIdentification
+    Keys: ``"aileron"`` and ``"flaperon"`` (the automated single-surface sweeps), ``"rudder"``
+    (manual pedal and automated rudder sweeps), ``"doublet"`` and ``"check"`` (automated
+    wheel and rudder sweeps). Raises :class:`IdentificationError` when a set is empty.
     """
     sets = {
         "aileron": _maneuvers(data, lambda n: n.startswith("automated_aileron_sweep")),
         "flaperon": _maneuvers(data, lambda n: n.startswith("automated_flaperon_sweep")),
         "rudder": _maneuvers(data, lambda n: "sweep" in n and ("pedal" in n or "rudder" in n)),
+        "doublet": _maneuvers(data, lambda n: "doublet" in n),
+        "check": _maneuvers(
+            data,
+            lambda n: n.startswith("automated_wheel_sweep") or n.startswith("automated_rudder"),
+        ),
     }
-    doublets = _maneuvers(data, lambda n: "doublet" in n)
-    checks = _maneuvers(
-        data, lambda n: n.startswith("automated_wheel_sweep") or n.startswith("automated_rudder")
-    )
-    for label, names in (*sets.items(), ("doublet", doublets)):
+    for label, names in sets.items():
         if not names:
             raise IdentificationError(
                 f"data: no {label} maneuvers among {[m.name for m in data.maneuvers]}; "
                 "expected seed 002's automated aileron and flaperon sweeps, pedal or rudder "
-                "sweeps and doublets"
+                "sweeps, doublets and automated wheel and rudder sweeps"
             )
+    return sets
+
+
+def surface_responses(
+    data: FlightData,
+    sets: dict[str, list[str]],
+    windows: Sequence[float] = WINDOWS,
+    modes: Mapping[str, Sequence[tuple[float, float]]] | None = None,
+) -> dict[str, EstimatedFrequencyResponse]:
+    """Step 1: the conditioned responses of each sweep set (module text).
+
+    Parameters
+    ----------
+    data, sets
+        The campaign and :func:`identification_sets`.
+    windows
+        Composite window lengths T_win [s].
+    modes
+        Surface → lightly damped modes (ζ [-], ω_n [rad/s]) declared to that set's composite
+        (seed 002 eq. 2): near each, windows shorter than 11/(ζω_n) are left out.
+    """
     omega = np.asarray(FREQUENCIES)
     estimates = {}
-    for surface, names in sets.items():
-        joined = concatenated(data, names)
+    for surface in SURFACES:
+        joined = concatenated(data, sets[surface])
         inputs = ("aileron", "rudder") if surface == "rudder" else SURFACES
         estimates[surface] = estimate_frequency_response(
             joined.times,
@@ -475,11 +535,31 @@ def identify_wide_body(
             {n: joined.channel(n) for n in OUTPUTS},
             omega,
             windows,
-            modes=[(modes.zeta_dr, modes.omega_dr)],
+            modes=(modes or {}).get(surface, ()),
         )
+    return estimates
+
+
+def identified_modes(fit: StateSpaceFit) -> tuple[tuple[float, float], ...]:
+    """(ζ, ω_n) of the Dutch roll, wing bending and fuselage bending of a fit [-, rad/s]."""
+    figures = dict(zip(MODAL_NAMES, modal_figures(fit.structure, fit.parameters)[0], strict=True))
+    return tuple(
+        (float(figures[f"zeta_{m}"]), float(figures[f"omega_{m}"])) for m in ("dr", "wb", "fb")
+    )
+
+
+def identification_pass(
+    start: LinearStructure,
+    data: FlightData,
+    sets: dict[str, list[str]],
+    windows: Sequence[float],
+    declared_modes: Mapping[str, tuple[tuple[float, float], ...]],
+    max_cost_rise: float,
+) -> IdentificationPass:
+    """Steps 1–3 (responses, fit from ``start``, reduction) with the modes declared."""
+    estimates = surface_responses(data, sets, windows, declared_modes)
     frf = responses_by_input([(estimates[s], (s,)) for s in SURFACES])
     ranges = coherent_ranges(frf)
-    start = fit_structure(truth, spread, seed)
     reduction = reduce_structure(
         start,
         frf,
@@ -488,25 +568,83 @@ def identify_wide_body(
         max_cost_rise=max_cost_rise,
         keep=KEPT,
     )
-    final = reduction.final
+    return IdentificationPass(dict(declared_modes), estimates, frf, ranges, reduction)
+
+
+def declared_modes(
+    modes: Sequence[tuple[float, float]],
+) -> dict[str, tuple[tuple[float, float], ...]]:
+    """Surface set → the modes (Dutch roll, wing, fuselage bending) declared to its composite.
+
+    ``modes`` are (ζ, ω_n) of the Dutch roll, wing bending and fuselage bending in that order
+    [-, rad/s] (:func:`identified_modes`); each goes to the sets of :data:`MODE_SETS`.
+    """
+    named = dict(zip(("dr", "wb", "fb"), modes, strict=True))
+    return {
+        surface: tuple(named[m] for m, sets in MODE_SETS.items() if surface in sets)
+        for surface in SURFACES
+    }
+
+
+def identify_wide_body(
+    truth: LinearStructure,
+    modes: WideBodyModes,
+    data: FlightData,
+    windows: Sequence[float] = WINDOWS,
+    spread: float = 0.3,
+    seed: int = 0,
+    max_cost_rise: float = 2.0,
+    two_pass: bool = True,
+) -> WideBodyIdentification:
+    """Seed 002's steps 1–5 on a flown campaign (see the module text).
+
+    Parameters
+    ----------
+    truth, modes
+        The truth and its modal figures (``wide_body_lateral()``); the truth only supplies
+        the structure and, perturbed, the starting values; ``modes`` only the Table 4
+        reference.
+    data
+        The campaign (``fly_campaign(truth, seed002_campaign(modes), seed)``); it must hold
+        the automated aileron and flaperon sweeps, pedal or rudder sweeps, doublets and
+        automated wheel and rudder sweeps (:func:`identification_sets`).
+    windows
+        Composite window lengths T_win [s].
+    spread, seed
+        Starting values of the fit (:func:`fit_structure`).
+    max_cost_rise
+        Largest rise of J_ave accepted per reduction step [-].
+    two_pass
+        Re-estimate the responses declaring the modes identified in pass 1 to the window rule
+        (:data:`MODE_SETS`) and re-fit from the pass-1 estimate (module text).
+
+    Returns
+    -------
+    WideBodyIdentification
+    """
+    sets = identification_sets(data)
+    start = fit_structure(truth, spread, seed)
+    passes = [identification_pass(start, data, sets, windows, {}, max_cost_rise)]
+    if two_pass:
+        first = passes[0].reduction.final
+        restart = first.structure.with_free(start.free_names)
+        declared = declared_modes(identified_modes(first))
+        passes.append(identification_pass(restart, data, sets, windows, declared, max_cost_rise))
+    final = passes[-1].reduction.final
     model = LinearStructureModel(final.structure)
     verifications = [
         verify(
             model,
             final.parameters,
-            maneuver_records(data, names, SURFACES, OUTPUTS),
+            maneuver_records(data, sets[label], SURFACES, OUTPUTS),
             VERIFICATION_WEIGHTS,
         )
-        for names in (doublets, checks)
+        for label in ("doublet", "check")
     ]
     return WideBodyIdentification(
         truth=truth,
         start=start,
-        frequency_response=frf,
-        surface_responses=estimates,
-        pairs=tuple(ranges),
-        frequency_ranges=ranges,
-        reduction=reduction,
+        passes=tuple(passes),
         doublets=verifications[0],
         sweeps=verifications[1],
         modes=modal_table(final, modes),

@@ -186,3 +186,11 @@ def test_frequency_ranges_and_coherence_threshold_select_points() -> None:
         fit_state_space(structure(TRUE), frf, frequency_ranges={("az_wt", "aileron"): (1, 2)})
     with pytest.raises(IdentificationError, match="structure has outputs"):
         fit_state_space(structure(TRUE), frf, pairs=[("r", "elevator")])
+
+
+def test_non_finite_model_raises_identification_error() -> None:
+    """A start with ω_s = inf gives non-finite responses; the fit names the model's
+    eigenvalues and parameters instead of failing inside MINPACK."""
+    start = structure({**TRUE, "omega_s": np.inf}, m_eta=0.0)
+    with pytest.raises(IdentificationError, match=r"starting model produced non-finite.*omega_s"):
+        fit_state_space(start, exact_frf(structure(TRUE, m_eta=0.0)))

@@ -117,3 +117,11 @@ def test_bad_inputs_are_refused() -> None:
         verify(model, model.start, [data], {"r": 1.0})
     with pytest.raises(IdentificationError, match="at least one"):
         verify(model, model.start, [])
+
+
+def test_model_that_blows_up_raises_identification_error() -> None:
+    """L_p = +400 1/s grows as e^{400 t}: the 10-s doublet overflows to inf, then NaN, and
+    the bias/shift solve would fail inside LAPACK; verify names the instability instead."""
+    model = roll_model()
+    with pytest.raises(IdentificationError, match=r"unstable.*eigenvalues.*400"):
+        verify(model, np.array([400.0, 4.0]), [record(ZERO)])
