@@ -28,7 +28,7 @@ bench: $(STAMP)
 	$(BIN)/python bench/output_error.py --write docs/performance.md
 
 docs: $(STAMP)
-	$(BIN)/python docs/examples/build_docs.py
+	OPENBLAS_NUM_THREADS=1 $(BIN)/python docs/examples/build_docs.py
 
 clean:
 	rm -rf $(VENV) demo-output .pytest_cache .mypy_cache .ruff_cache

@@ -30,6 +30,7 @@ SCRIPTS = (
     ("output_error_figures.py", []),
     ("state_space_fit_figures.py", []),
     ("wide_body_campaign.py", []),
+    ("wide_body_identification.py", []),
     ("mode_buildup_figures.py", []),
 )
 
