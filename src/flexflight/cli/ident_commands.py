@@ -18,6 +18,17 @@ import typer
 from matplotlib.figure import Figure
 
 from flexflight.cli.common import Json, app, console, emit, quantity
+from flexflight.cli.log_options import (
+    LogArg,
+    ManeuverOption,
+    Out,
+    PlotStem,
+    Units,
+    names,
+    read_log,
+    save_section_figures,
+    units,
+)
 from flexflight.errors import FlexflightError
 from flexflight.identify.compatibility import compatibility_check
 from flexflight.identify.frequency_response import (
@@ -31,76 +42,8 @@ from flexflight.identify.parameterized_model import LinearStructureModel, Maneuv
 from flexflight.identify.state_space_fit import fit_state_space
 from flexflight.identify.transfer_function import fit_transfer_function
 from flexflight.identify.verification import verify
-from flexflight.io.flight_logs import read_csv, read_mat, read_netcdf
-from flexflight.model.flight_data import FlightData, Maneuver
+from flexflight.model.flight_data import FlightData
 from flexflight.report.html import Section, Table, write_report
-
-LogArg = Annotated[Path, typer.Argument(help="flight log: .csv (column 'time'), .nc or .mat")]
-Units = Annotated[
-    str | None, typer.Option(help="units in the file, e.g. 'beta=deg,p=deg/s' (default SI)")
-]
-ManeuverOption = Annotated[
-    list[str] | None,
-    typer.Option("--maneuver", help="segment NAME=START:END [s]; repeat for several"),
-]
-Out = Annotated[Path | None, typer.Option(help="HTML report to write (figures embedded)")]
-
-
-def _names(text: str, option: str) -> list[str]:
-    names = [n.strip() for n in text.split(",") if n.strip()]
-    if not names:
-        raise FlexflightError(f"{option}: give at least one name")
-    return names
-
-
-def _units(text: str | None) -> dict[str, str]:
-    if not text:
-        return {}
-    units = {}
-    for item in _names(text, "--units"):
-        name, sep, unit = item.partition("=")
-        if not sep or not name.strip() or not unit.strip():
-            raise FlexflightError(f"--units: {item!r} is not CHANNEL=UNIT (e.g. beta=deg)")
-        units[name.strip()] = unit.strip()
-    return units
-
-
-def _maneuvers(items: Sequence[str]) -> tuple[Maneuver, ...]:
-    out = []
-    for item in items:
-        name, sep, span = item.partition("=")
-        start, colon, end = span.partition(":")
-        try:
-            if not (sep and colon and name.strip()):
-                raise ValueError
-            out.append(Maneuver(name.strip(), float(start), float(end)))
-        except ValueError as error:
-            raise FlexflightError(
-                f"--maneuver {item!r}: expected NAME=START:END in seconds, start < end"
-            ) from error
-    return tuple(out)
-
-
-def read_log(
-    log: Path, channels: Sequence[str], units: dict[str, str], maneuvers: Sequence[str]
-) -> FlightData:
-    """The named channels of a log in SI, with the ``--maneuver`` segments attached."""
-    channel_map = {n: n for n in dict.fromkeys(channels)}
-    unknown = sorted(set(units) - set(channel_map))
-    if unknown:
-        raise FlexflightError(f"--units names channels not read: {unknown}")
-    suffix = log.suffix.lower()
-    if suffix == ".nc":
-        data = read_netcdf(log, channel_map, units or None)
-    elif suffix == ".mat":
-        data = read_mat(log, channel_map, units)
-    else:
-        data = read_csv(log, channel_map, units)
-    segments = _maneuvers(maneuvers)
-    try:
-        return FlightData(data.times, data.channels, data.units, segments, data.metadata)
-    except ValueError as error:
-        raise FlexflightError(f"{log}: {error}") from error
 
 
 def _frequencies(text: str) -> np.ndarray:
@@ -161,7 +104,7 @@ def ident(
         str, typer.Option(help="START:STOP:COUNT log-spaced [rad/s], e.g. 0.3:20:120")
     ] = "0.3:20:120",
     windows: Annotated[str, typer.Option(help="window lengths [s], comma separated")] = "20,40",
-    units: Units = None,
+    file_units: Units = None,
     maneuver: ManeuverOption = None,
     use: Annotated[
         str | None, typer.Option(help="maneuvers to identify from (default: all not verified)")
@@ -179,16 +122,17 @@ def ident(
         bool, typer.Option("--output-error", help="then refine the structure by output error")
     ] = False,
     out: Out = None,
+    plot: PlotStem = None,
     as_json: Json = False,
 ) -> None:
     """Frequency responses, fits, output error and verification from a flight log."""
-    in_names, out_names = _names(inputs, "--input"), _names(outputs, "--output")
-    data = read_log(log, in_names + out_names, _units(units), maneuver or [])
-    held_out = _names(verify_on, "--verify") if verify_on else []
+    in_names, out_names = names(inputs, "--input"), names(outputs, "--output")
+    data = read_log(log, in_names + out_names, units(file_units), maneuver or [])
+    held_out = names(verify_on, "--verify") if verify_on else []
     for name in held_out:
         data.maneuver(name)
     identified = (
-        _names(use, "--use") if use else [m.name for m in data.maneuvers if m.name not in held_out]
+        names(use, "--use") if use else [m.name for m in data.maneuvers if m.name not in held_out]
     )
     if held_out and not data.maneuvers:
         raise FlexflightError("--verify needs maneuvers (--maneuver NAME=START:END)")
@@ -201,9 +145,10 @@ def ident(
     )
     summary: dict[str, Any] = _frf_summary(frf)
     summary["maneuvers"] = {"identified": identified, "verified": held_out}
-    sections = [_frf_section(frf, log.name, out is not None)]
+    plots = out is not None or plot is not None
+    sections = [_frf_section(frf, log.name, plots)]
     if fit is not None:
-        sections.append(_transfer_function(frf, fit, omega, summary, out is not None))
+        sections.append(_transfer_function(frf, fit, omega, summary, plots))
     structure: LinearStructure | None = None
     if structure_file is not None:
         structure = load_model_structure(structure_file)
@@ -212,16 +157,18 @@ def ident(
             raise FlexflightError(
                 f"{structure_file}: signals {missing} are not among --input/--output channels"
             )
-        structure, section = _state_space(structure, frf, omega, summary, out is not None)
+        structure, section = _state_space(structure, frf, omega, summary, plots)
         sections.append(section)
         if output_error:
             structure, section = _output_error(structure, data, identified, summary)
             sections.append(section)
         if held_out:
-            sections.append(_verification(structure, data, held_out, summary, out is not None))
+            sections.append(_verification(structure, data, held_out, summary, plots))
     if out is not None:
         write_report(out, f"Identification from {log.name}", sections)
         summary["report"] = str(out)
+    if plot is not None:
+        summary["figures"] = save_section_figures(sections, plot)
     if as_json:
         emit(summary)
         return
@@ -381,7 +328,7 @@ def compat(
             "with QUANTITY=CHANNEL, e.g. 'p,q,r,ax,ay,az,phi,theta,alpha=aoa'"
         ),
     ],
-    units: Units = None,
+    file_units: Units = None,
     free: Annotated[
         str | None, typer.Option(help="parameters to estimate, e.g. q_bias,alpha_scale")
     ] = None,
@@ -390,13 +337,13 @@ def compat(
 ) -> None:
     """Kinematic consistency of a log: sensor biases, air-data scale factors, reconstruction."""
     mapping: dict[str, str] = {}
-    for item in _names(channels, "--channels"):
+    for item in names(channels, "--channels"):
         quantity_name, _, channel = item.partition("=")
         mapping[quantity_name.strip()] = (channel or quantity_name).strip()
-    data = read_log(log, list(mapping.values()), _units(units), [])
+    data = read_log(log, list(mapping.values()), units(file_units), [])
     renamed = {q: c for q, c in mapping.items() if q != c}
     result = compatibility_check(
-        data, free=_names(free, "--free") if free else None, channels=renamed or None
+        data, free=names(free, "--free") if free else None, channels=renamed or None
     )
     summary: dict[str, Any] = {
         "parameters": {

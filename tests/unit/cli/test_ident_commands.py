@@ -1,6 +1,7 @@
 """``flexflight ident`` on a simulated log: the estimate matches the model and a fit runs."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -106,7 +107,8 @@ def test_ident_structure_fit_output_error_and_verification(tmp_path):
         ["ident", str(log), "--input", "elevator", "--output", "q,nz", "--frequencies",
          "0.3:15:80", "--windows", "15,30,45", "--maneuver", f"sweep=0:{split}",
          "--maneuver", f"doublet={split}:{times[-1]:.3f}", "--verify", "doublet",
-         "--structure", str(start), "--output-error", "--out", str(out), "--json"],
+         "--structure", str(start), "--output-error", "--out", str(out),
+         "--plot", str(tmp_path / "fig" / "ident"), "--json"],
     )  # fmt: skip
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
@@ -119,6 +121,8 @@ def test_ident_structure_fit_output_error_and_verification(tmp_path):
             assert abs(block[name]["value"] - true) < 3 * bound + 1e-3 * abs(true), (key, name)
     assert data["verification"]["theil"] < 0.1
     assert out.exists() and out.stat().st_size > 10_000
+    written = {Path(p).name for p in data["figures"]}
+    assert {"ident_frequency_responses.png", "ident_time_domain_verification.svg"} <= written
 
 
 def test_ident_errors_name_the_option(tmp_path):
