@@ -1,0 +1,158 @@
+"""``flexflight buildup``: seed 000's mode build-up of a flexible aircraft from a flight log.
+
+The a-priori aircraft's modal data stay fixed; the named aerodynamic derivatives are
+estimated by output error on the nonlinear aircraft with every mode off, then with the modes
+added quasi-statically one at a time, then dynamically (seed 000 §III.E, Figs 4–6).
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any
+
+import typer
+from rich.console import Console
+
+from flexflight.assembly.options import ModeSelection
+from flexflight.assembly.system import build_system
+from flexflight.cli.common import (
+    AircraftArg,
+    Altitude,
+    Json,
+    MassCase,
+    Speed,
+    aircraft_from,
+    app,
+    console,
+    emit,
+    level_condition,
+)
+from flexflight.cli.log_options import (
+    LogArg,
+    ManeuverOption,
+    Out,
+    PlotStem,
+    Units,
+    names,
+    read_log,
+    save_section_figures,
+    units,
+)
+from flexflight.errors import FlexflightError
+from flexflight.identify.mode_buildup import BuildupResult, mode_buildup
+from flexflight.identify.parameterized_model import ManeuverRecord
+from flexflight.report.html import Section, Table, write_report
+
+progress_console = Console(stderr=True)
+
+
+@app.command()
+def buildup(
+    aircraft: AircraftArg,
+    log: LogArg,
+    inputs: Annotated[
+        str, typer.Option("--input", help="control inputs (increments on trim), comma separated")
+    ],
+    outputs: Annotated[str, typer.Option("--output", help="model outputs in the log")],
+    parameters: Annotated[
+        str, typer.Option(help="derivatives to estimate, e.g. CZ:alpha,Cm:alpha,Cm:q")
+    ],
+    modes: Annotated[str, typer.Option(help="modes in their order of inclusion")],
+    dynamic: Annotated[int, typer.Option(help="how many of --modes end dynamic")] = 0,
+    fitted: Annotated[
+        str | None, typer.Option(help="outputs in the cost (default all --output)")
+    ] = None,
+    mass_case: MassCase = None,
+    speed: Speed = None,
+    altitude: Altitude = None,
+    file_units: Units = None,
+    maneuver: ManeuverOption = None,
+    out: Out = None,
+    plot: PlotStem = None,
+    as_json: Json = False,
+) -> None:
+    """Seed 000's build-up: rigid, then quasi-static, then dynamic modes, one at a time."""
+    model = aircraft_from(aircraft)
+    in_names, out_names = names(inputs, "--input"), names(outputs, "--output")
+    mode_names = names(modes, "--modes")
+    unknown = sorted(set(mode_names) - set(model.mode_names))
+    if unknown:
+        raise FlexflightError(
+            f"--modes: {unknown} are not modes of {model.name}: {model.mode_names}"
+        )
+    if not 0 <= dynamic <= len(mode_names):
+        raise FlexflightError(f"--dynamic {dynamic}: expected 0 to {len(mode_names)}")
+    condition = level_condition(
+        build_system(model, mass_case, ModeSelection.rigid()), speed, altitude
+    )
+    data = read_log(log, in_names + out_names, units(file_units), maneuver or [])
+    chosen: list[str | None] = [m.name for m in data.maneuvers] or [None]
+    records = [ManeuverRecord.from_flight_data(data, in_names, out_names, m) for m in chosen]
+    result = mode_buildup(
+        model,
+        mass_case,
+        condition,
+        records,
+        names(parameters, "--parameters"),
+        mode_names,
+        inputs=in_names,
+        outputs=out_names,
+        fitted_outputs=names(fitted, "--fitted") if fitted else None,
+        dynamic=dynamic,
+        progress=lambda message: progress_console.print(message),
+    )
+    summary = _summary(result)
+    sections = [_section(result, out is not None or plot is not None)]
+    if out is not None:
+        write_report(out, f"Mode build-up of {model.name} from {log.name}", sections)
+        summary["report"] = str(out)
+    if plot is not None:
+        summary["figures"] = save_section_figures(sections, plot)
+    if as_json:
+        emit(summary)
+        return
+    console.print(result.table())
+
+
+def _summary(result: BuildupResult) -> dict[str, Any]:
+    return {
+        "parameters": list(result.parameter_names),
+        "fitted_outputs": list(result.fitted_outputs),
+        "steps": [
+            {
+                "label": step.label,
+                "cost": step.cost,
+                "theil": dict(step.theil),
+                "converged": step.result.converged,
+                "parameters": {
+                    name: {"value": step.estimate[name], "cramer_rao": step.cramer_rao[name]}
+                    for name in result.parameter_names
+                },
+            }
+            for step in result.steps
+        ],
+    }
+
+
+def _section(result: BuildupResult, plots: bool) -> Section:
+    rows = [
+        (
+            step.label,
+            f"{step.cost:.2f}",
+            *(f"{step.estimate[n]:.4g} ± {step.cramer_rao[n]:.2g}" for n in result.parameter_names),
+        )
+        for step in result.steps
+    ]
+    table = Table(("step", "cost J", *result.parameter_names), rows)
+    figures = []
+    if plots:
+        from flexflight.report.buildup_plots import parameter_evolution, residual_figure
+
+        figures = [
+            parameter_evolution(result, title="Derivatives over the build-up (±2 CR)"),
+            residual_figure(result, title="Residuals of the rigid and the final model"),
+        ]
+    notes = (
+        "Modal data held at their a-priori values; each step re-trims and re-estimates the "
+        "derivatives from the previous step (seed 000 §III.E).",
+    )
+    return Section("Mode build-up", notes, (table,), figures)

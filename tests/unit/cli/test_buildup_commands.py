@@ -1,0 +1,43 @@
+"""``flexflight buildup`` on a short simulated Waszak–Schmidt log (CLI plumbing; the method's
+validation is tests/validation/test_waszak_schmidt_mode_buildup.py)."""
+
+import json
+
+import numpy as np
+import pandas as pd
+from typer.testing import CliRunner
+
+from flexflight import RK4, TrimCondition, build_system, catalog, simulate, trim
+from flexflight.cli.main import app
+from flexflight.simulate.inputs import doublet
+
+runner = CliRunner()
+
+
+def test_buildup_runs_the_steps_and_writes_figures(tmp_path):
+    system = build_system(catalog.load("waszak-schmidt"))
+    point = trim(system, TrimCondition.level(speed=150.0, altitude=3000.0))
+    times = np.arange(0.0, 3.0 + 0.01, 0.02)
+    command = doublet(times, np.radians(1.5), 0.5, 0.5)
+    history = simulate(system, point, 3.0, {"elevator": command}, method=RK4(0.02), limits=False)
+    log = tmp_path / "ws.csv"
+    frame = {"time": history.times, "elevator": command}
+    frame |= {name: history.signal(name) for name in ("q", "theta", "nz")}
+    pd.DataFrame(frame).to_csv(log, index=False)
+    result = runner.invoke(
+        app,
+        ["buildup", "waszak-schmidt", str(log), "--input", "elevator", "--output",
+         "q,theta,nz", "--parameters", "Cm:alpha,Cm:control:elevator", "--modes", "mode1",
+         "--dynamic", "1", "--speed", "150", "--altitude", "3000",
+         "--plot", str(tmp_path / "bu"), "--json"],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert [s["label"] for s in data["steps"]] == ["rigid", "+qs mode1", "+dyn mode1"]
+    assert len(data["figures"]) == 4
+    bad = runner.invoke(
+        app,
+        ["buildup", "waszak-schmidt", str(log), "--input", "elevator", "--output", "q",
+         "--parameters", "Cm:q", "--modes", "mode9"],
+    )  # fmt: skip
+    assert bad.exit_code != 0 and "mode9" in str(bad.exception)
