@@ -293,7 +293,7 @@ def _verification(
         from flexflight.report.identification_plots import verification_figure
 
         figures = [
-            verification_figure(result, title=f"Verification on {name}", record=name,
+            verification_figure(result, title="Verification", record=name,
                                 units=dict(structure.units))
             for name in names
         ]  # fmt: skip
