@@ -36,7 +36,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from types import MappingProxyType
-from typing import Any, Literal
+from typing import Any, Literal, Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -259,33 +259,33 @@ class _Problem:
         initial: Mapping[str, ArrayLike] | None,
         biases: bool,
         sensitivity: str,
+        label: str = "estimate_output_error",
     ) -> None:
         self.model = model
         self.records = tuple(records)
         if not self.records:
-            raise IdentificationError("estimate_output_error: records is empty; give >= 1 maneuver")
+            raise IdentificationError(f"{label}: records is empty; give >= 1 maneuver")
         names = [r.name for r in self.records]
         repeated = sorted({n for n in names if names.count(n) > 1})
         if repeated:
-            raise IdentificationError(f"estimate_output_error: maneuver names repeat: {repeated}")
+            raise IdentificationError(f"{label}: maneuver names repeat: {repeated}")
         outputs = tuple(model.output_names)
         self.fitted = tuple(outputs if fitted_outputs is None else fitted_outputs)
         unknown = [n for n in self.fitted if n not in outputs]
         if unknown or not self.fitted:
             raise IdentificationError(
-                f"estimate_output_error: fitted_outputs {list(self.fitted)} must be a non-empty "
+                f"{label}: fitted_outputs {list(self.fitted)} must be a non-empty "
                 f"subset of the model outputs {list(outputs)}"
             )
         states = tuple(model.initial_names)
         bad = [n for n in free_initial if n not in states]
         if bad:
             raise IdentificationError(
-                f"estimate_output_error: free_initial {bad} are not model initial states "
-                f"{list(states)}"
+                f"{label}: free_initial {bad} are not model initial states {list(states)}"
             )
         if sensitivity not in STEPS:
             raise IdentificationError(
-                f"estimate_output_error: sensitivity={sensitivity!r}; expected one of {list(STEPS)}"
+                f"{label}: sensitivity={sensitivity!r}; expected one of {list(STEPS)}"
             )
         self.step = STEPS[sensitivity]
         self.central = sensitivity == "central"
@@ -311,14 +311,14 @@ class _Problem:
         extra = sorted(set(initial) - set(names))
         if extra:
             raise IdentificationError(
-                f"estimate_output_error: initial has unknown maneuvers {extra}; known: {names}"
+                f"{label}: initial has unknown maneuvers {extra}; known: {names}"
             )
         self.base_initial: list[FloatArray] = []
         for name in names:
             x0 = np.asarray(initial.get(name, np.zeros(len(states))), dtype=float)
             if x0.shape != (len(states),) or not np.all(np.isfinite(x0)):
                 raise IdentificationError(
-                    f"estimate_output_error: initial[{name!r}] = {x0.tolist()}; expected "
+                    f"{label}: initial[{name!r}] = {x0.tolist()}; expected "
                     f"{len(states)} finite values for {list(states)}"
                 )
             self.base_initial.append(x0)
@@ -438,14 +438,18 @@ def _likelihood(residuals: list[FloatArray], variance: FloatArray, samples: int)
 
 
 def _scaled_solve(
-    information: FloatArray, gradient: FloatArray, damping: float, names: Sequence[str]
+    information: FloatArray,
+    gradient: FloatArray,
+    damping: float,
+    names: Sequence[str],
+    label: str = "output error",
 ) -> FloatArray:
     """Δp from ``(D F D + λ I) δ = −D G``, ``Δp = D δ``, ``D = diag(F)^{-1/2}``."""
     diagonal = np.diag(information)
     dead = [names[int(i)] for i in np.flatnonzero(~(diagonal > 0))]
     if dead:
         raise IdentificationError(
-            f"output error: the outputs do not depend on {dead}; fix them or fit other outputs"
+            f"{label}: the outputs do not depend on {dead}; fix them or fit other outputs"
         )
     scale = 1.0 / np.sqrt(diagonal)
     scaled = information * np.outer(scale, scale) + damping * np.eye(diagonal.size)
@@ -528,65 +532,117 @@ def estimate_output_error(
             f"estimate_output_error: start = {theta0.tolist()}; expected "
             f"{problem.layout.n_theta} finite values for {list(model.parameter_names)}"
         )
-    names = _unknown_names(problem)
     p = problem.start_vector(theta0)
-    v = problem.residuals(p)
-    if not _finite(v):
-        raise IdentificationError(
-            "estimate_output_error: the model output is not finite at the start values; "
-            "check θ0 and x0 (an unstable or diverging simulation)"
-        )
-    measured = np.concatenate(
-        [r.outputs[:, c] for r, c in zip(problem.records, problem.fit_columns, strict=True)]
+    objective = _OutputErrorObjective(problem, p)
+    run = minimize(
+        objective, p, _unknown_names(problem), method, max_iterations, tolerance, progress
     )
-    floor = 1e-14 * float(np.mean(measured**2) + 1e-300)
-    variance = _variance(v, floor)
-    history = [_likelihood(v, variance, problem.samples)]
+    return _result(
+        problem,
+        run.estimate,
+        objective.variance,
+        list(run.cost_history),
+        run.iterations,
+        run.converged,
+        run.message,
+        method,
+        residual_lags,
+    )
+
+
+class Objective(Protocol):
+    """The negative log-likelihood of an ML estimator, with its noise held between steps.
+
+    Relaxation strategy: the noise statistics (R, or the innovation covariance) are held
+    while the parameters take a step; :meth:`relax` then re-estimates them.
+    """
+
+    label: str
+
+    def linearize(self, p: FloatArray) -> tuple[FloatArray, FloatArray, float]:
+        """Information F, gradient G = ∂J/∂p and the cost at p, noise held."""
+        ...
+
+    def trial(self, p: FloatArray) -> float:
+        """Cost at p with the noise held; inf for a diverged or invalid trial."""
+        ...
+
+    def relax(self, p: FloatArray) -> tuple[float, float]:
+        """Accept p (the last trial): re-estimate the noise; (relative change of det, J)."""
+        ...
+
+
+@dataclass(frozen=True)
+class Minimization:
+    """Outcome of :func:`minimize`: the estimate, J history and the stopping reason."""
+
+    estimate: FloatArray
+    cost_history: tuple[float, ...]
+    iterations: int
+    converged: bool
+    message: str
+
+
+def minimize(
+    objective: Objective,
+    p: FloatArray,
+    names: Sequence[str],
+    method: str,
+    max_iterations: int,
+    tolerance: float,
+    progress: Callable[[int, float], None] | None,
+) -> Minimization:
+    """Gauss–Newton (step halving) or Levenberg–Marquardt with noise relaxation.
+
+    The loop of ``ml_oem2`` / ``LMmethod.m`` shared by output error and filter error; see the
+    module docstring for the step rules and the convergence tests.
+    """
+    _, first = objective.relax(p)
+    history = [first]
     damping = LAMBDA_START
     converged, message, iterations = False, "", 0
+    det_change = cost_change = float("nan")
+    label = objective.label
     for iteration in range(1, max_iterations + 1):
-        sens = problem.sensitivities(p)
-        information, gradient = problem.normal_equations(sens, 1.0 / variance)
-        current = _weighted(v, variance)
-        accepted: tuple[FloatArray, list[FloatArray], float] | None = None
+        information, gradient, current = objective.linearize(p)
+        accepted: tuple[FloatArray, float] | None = None
         if method == "gauss-newton":
-            step = _scaled_solve(information, gradient, 0.0, names)
+            step = _scaled_solve(information, gradient, 0.0, names, label)
             for halving in range(MAX_HALVINGS + 1):
                 trial = p + step / 2.0**halving
-                vt = problem.residuals(trial)
-                if _finite(vt) and (cost := _weighted(vt, variance)) <= current:
-                    accepted = (trial, vt, cost)
+                if (cost := objective.trial(trial)) <= current:
+                    accepted = (trial, cost)
                     break
         else:
             for _ in range(MAX_HALVINGS + 1):
-                trial = p + _scaled_solve(information, gradient, damping / LAMBDA_FACTOR, names)
-                vt = problem.residuals(trial)
-                if _finite(vt) and (cost := _weighted(vt, variance)) <= current:
-                    accepted, damping = (trial, vt, cost), damping / LAMBDA_FACTOR
+                trial = p + _scaled_solve(
+                    information, gradient, damping / LAMBDA_FACTOR, names, label
+                )
+                if (cost := objective.trial(trial)) <= current:
+                    accepted, damping = (trial, cost), damping / LAMBDA_FACTOR
                     break
-                trial = p + _scaled_solve(information, gradient, damping, names)
-                vt = problem.residuals(trial)
-                if _finite(vt) and (cost := _weighted(vt, variance)) < current:
-                    accepted = (trial, vt, cost)
+                trial = p + _scaled_solve(information, gradient, damping, names, label)
+                if (cost := objective.trial(trial)) < current:
+                    accepted = (trial, cost)
                     break
                 damping *= LAMBDA_FACTOR
         if accepted is None:
-            predicted = -0.5 * float(gradient @ _scaled_solve(information, gradient, 0.0, names))
-            converged = predicted <= tolerance * current
+            predicted = -0.5 * float(
+                gradient @ _scaled_solve(information, gradient, 0.0, names, label)
+            )
+            converged = predicted <= tolerance * abs(current)
             message = (
                 f"no step lowers the cost at iteration {iteration}; predicted decrease "
                 f"{predicted:.3g} {'is' if converged else 'is not'} below tolerance × cost"
             )
             break
-        p, v, cost = accepted
+        p, cost = accepted
         iterations = iteration
-        new_variance = _variance(v, floor)
-        det_change = abs(float(np.expm1(np.sum(np.log(new_variance) - np.log(variance)))))
-        cost_change = (current - cost) / current
-        variance = new_variance
-        history.append(_likelihood(v, variance, problem.samples))
+        det_change, likelihood = objective.relax(p)
+        cost_change = (current - cost) / abs(current)
+        history.append(likelihood)
         if progress is not None:
-            progress(iteration, history[-1])
+            progress(iteration, likelihood)
         if det_change < tolerance and cost_change < tolerance:
             converged = True
             message = (
@@ -599,9 +655,49 @@ def estimate_output_error(
             f"not converged after {max_iterations} iterations (relative change of det R "
             f"{det_change:.2e}, of the cost {cost_change:.2e}; tolerance {tolerance:g})"
         )
-    return _result(
-        problem, p, variance, history, iterations, converged, message, method, residual_lags
-    )
+    return Minimization(p, tuple(history), iterations, converged, message)
+
+
+class _OutputErrorObjective:
+    """J of output error with the diagonal R̂ held between steps."""
+
+    label = "output error"
+
+    def __init__(self, problem: _Problem, p: FloatArray) -> None:
+        self.problem = problem
+        v = problem.residuals(p)
+        if not _finite(v):
+            raise IdentificationError(
+                "estimate_output_error: the model output is not finite at the start values; "
+                "check θ0 and x0 (an unstable or diverging simulation)"
+            )
+        measured = np.concatenate(
+            [r.outputs[:, c] for r, c in zip(problem.records, problem.fit_columns, strict=True)]
+        )
+        self.floor = 1e-14 * float(np.mean(measured**2) + 1e-300)
+        self.variance = _variance(v, self.floor)
+        self._last: tuple[FloatArray, list[FloatArray]] = (p, v)
+        self._current = v
+
+    def linearize(self, p: FloatArray) -> tuple[FloatArray, FloatArray, float]:
+        sens = self.problem.sensitivities(p)
+        information, gradient = self.problem.normal_equations(sens, 1.0 / self.variance)
+        return information, gradient, _weighted(self._current, self.variance)
+
+    def trial(self, p: FloatArray) -> float:
+        v = self.problem.residuals(p)
+        self._last = (p, v)
+        return _weighted(v, self.variance) if _finite(v) else float("inf")
+
+    def relax(self, p: FloatArray) -> tuple[float, float]:
+        last_p, v = self._last
+        if last_p is not p:
+            v = self.problem.residuals(p)
+        self._current = v
+        new_variance = _variance(v, self.floor)
+        change = abs(float(np.expm1(np.sum(np.log(new_variance) - np.log(self.variance)))))
+        self.variance = new_variance
+        return change, _likelihood(v, self.variance, self.problem.samples)
 
 
 def _unknown_names(problem: _Problem) -> list[str]:
