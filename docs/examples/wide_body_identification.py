@@ -121,7 +121,8 @@ def figures(result: WideBodyIdentification) -> None:
         save_figure(fig, FIGURES / f"wide_body_verification_{record.rsplit('_', 1)[0]}")
     model = fit.structure.linear_model()
     roll_control = fit.structure.parameter("L_ail").value
-    gains = -np.sign(roll_control) * np.linspace(0.0, 3.0, 601)  # δ_ail = −k p damps the roll
+    # root_locus closes u = −k y; k L_ail > 0 damps the roll (ṗ = L_p p − k L_ail p)
+    gains = np.sign(roll_control) * np.linspace(0.0, 3.0, 601)
     locus = root_locus(model, "p", "aileron", gains)
     fig = root_locus_figure(
         locus,

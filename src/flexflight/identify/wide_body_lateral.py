@@ -26,9 +26,25 @@ identified against a known answer:
 - **Flaperon.** The catalog aircraft has one aileron; seed 002's has aileron and flaperon. The
   flaperon is taken as an inboard surface with :data:`FLAPERON_FRACTION` of the aileron's
   Y, L, N derivatives (assumption: smaller moment arm, similar area).
+- **Φ_φ1 = Φ_p1.** Eq. 7's φ = φ′ + Φ_φ1 λ1 and p = p′ + Φ_p1 λ̇1 are the same fuselage
+  rotation: with φ̇′ = p′ + tan θ0 r′ kinematics hold for the totals only if Φ_φ1 = Φ_p1, so
+  the structure has one parameter for both.
 - **Structure.** Seed 002 Table 4 fixes the frequencies: ω_wb = 7.1 × (1/T_r) and
   ω_fb = 18 × ω_dr. The damping ratios, μ couplings and Φ mode-displacement coefficients are
   assumptions listed in :data:`STRUCTURAL_ASSUMPTIONS` with their reasons.
+
+**Why the sign of Φ_p1 μ_wb-ail matters (Figs 4 and 14).** Near and below ω_wb the roll
+response is ``p′/δ_ail ≈ L_ail/s`` and the modal part adds ``Φ_p1 s μ_wb-ail/(s² + 2ζω_wb s
++ ω_wb²)``, so ``p/δ_ail ≈ (L_ail/s)(1 + c s²/(s² + 2ζω_wb s + ω_wb²))`` with
+``c = Φ_p1 μ_wb-ail/L_ail``. At s = jω < jω_wb the bracket is ``1 − cω²/(ω_wb² − ω²)``: it
+raises the magnitude only if c < 0, and then its zero pair, at ``ω_wb/√(1 + c)``, lies above
+the pole pair, so the phase falls through the resonance before the zero restores it (Fig. 4:
+"increase the magnitude and decrease the phase"). Closing ``δ_ail = −k p`` with k L_ail > 0
+(the sign that damps the roll) adds ``−k μ_wb-ail Φ_p1 η11`` to the η11 row: the modal
+damping term becomes ``2ζω_wb + k Φ_p1 μ_wb-ail = 2ζω_wb + c k L_ail``, which falls with k
+exactly when c < 0 (Fig. 14), and reaches 0 at ``k L_ail = −2ζω_wb/c`` (to first order; the
+path through p′ and μ_wb-p is smaller by about ``L_ail μ_wb-p/(ω_wb μ_wb-ail)``). With c > 0
+the same feedback would damp the mode and flexibility would lower |p/δ_ail|.
 
 Seed 002's printed eq. 6 writes the rows of each structural block in the order (λ, λ̇)
 (``η̇11 = η12`` in its fifth row) while eqs 5 and 7 name ``η11 = λ̇1``, ``η12 = λ1``
@@ -158,9 +174,12 @@ STRUCTURAL_ASSUMPTIONS: tuple[StructuralAssumption, ...] = (
     ),
     StructuralAssumption(
         "mu_wb_p",
-        -1.5,
-        "m/rad",
-        "roll rate loads the wings antisymmetrically (roll damping on a flexible wing)",
+        85.0,
+        "m/(s rad)",
+        "roll rate loads the wings antisymmetrically like an aileron opposing the roll (roll "
+        "damping L_p p against L_ail δ): μ_wb-p ≈ 0.7 μ_wb-ail L_p/L_ail = 0.7 × 27 × 4.47, "
+        "the 0.7 because the roll-damping load is spread inboard of the aileron's; so in "
+        "steady roll 70 % of the aileron's modal force is relieved",
     ),
     StructuralAssumption(
         "mu_wb_ail",
@@ -194,16 +213,17 @@ STRUCTURAL_ASSUMPTIONS: tuple[StructuralAssumption, ...] = (
     ),
     StructuralAssumption(
         "Phi_p1",
-        0.001,
+        0.003,
         "rad/m",
-        "sign and size so that below ω_wb flexibility raises |p/δ_ail| and lowers its phase "
-        "(seed 002 Fig. 4) and the resonance peak is about 2× the rigid response",
+        "fuselage (IRU) roll per m of tip differential deflection in the free-free "
+        "antisymmetric mode, opposite to the tips (zero angular momentum), 18 % of the "
+        "rigid-roll equivalent 1/b = 1/59.6 m: the fuselage is a small part of the roll "
+        "inertia. Sign: Φ_p1 μ_wb-ail / L_ail = −0.41 < 0, so below ω_wb flexibility raises "
+        "|p/δ_ail| and lowers its phase (seed 002 Fig. 4; +2.5 dB at 5 rad/s, resonance "
+        "+17 dB over rigid) and roll-rate feedback takes damping from the mode (Fig. 14)",
     ),
     StructuralAssumption(
         "Phi_r2", 0.005, "rad/m", "IRU yaws with the local fuselage slope (peak ~2× rigid r/δ_rud)"
-    ),
-    StructuralAssumption(
-        "Phi_phi1", 0.001, "rad/m", "same slope as Phi_p1 (φ is the integral of p)"
     ),
     StructuralAssumption(
         "Phi_ay2", 0.03, "-", "c.g. accelerometer near a node of the fuselage mode"
@@ -448,6 +468,9 @@ def wide_body_lateral(
     def entry_yr(p: ParameterValues) -> FloatArray:
         return p["Y_r"] - 1.0
 
+    def roll_slope(p: ParameterValues) -> FloatArray:
+        return p["Phi_p1"]
+
     def stiffness(mode: str) -> Callable[[ParameterValues], FloatArray]:
         def entry(p: ParameterValues) -> FloatArray:
             return -(p[f"omega_{mode}"] ** 2)
@@ -506,7 +529,7 @@ def wide_body_lateral(
         ("r", "r_rb"): 1.0,
         ("r", "eta21"): "Phi_r2",
         ("phi", "phi_rb"): 1.0,
-        ("phi", "eta12"): "Phi_phi1",
+        ("phi", "eta12"): roll_slope,
         ("ay", "r_rb"): u0,
         ("ay", "p_rb"): -w0,
         ("ay", "phi_rb"): -g_cos,
@@ -562,14 +585,21 @@ def load_limits(modes: WideBodyModes) -> dict[str, tuple[tuple[float, ...], tupl
     """Seed 002 §II.A load limits ``A_max(ω)`` as tables (ω [rad/s], A [rad]) per surface.
 
     The limits fall with frequency and dip near the lightly damped modes that the surface
-    excites most (Dutch roll and wing bending for the roll surfaces, Dutch roll and fuselage
-    bending for the rudder); the levels are assumptions of the simulated test plan.
+    excites most; the levels are assumptions of the simulated test plan. Roll surfaces: 10°
+    (half the 20° travel) at the lowest frequencies, where the bank excursion of a 0.3-rad/s
+    sweep stays near 6°; 8° at the Dutch roll, which the roll surfaces excite only through
+    the roll–sideslip coupling (no dip: the former 4–6° there left p/δ_ail incoherent under
+    light turbulence from 1 to 5 rad/s); near the wing bending the limit keeps the modal
+    deflection λ1 ≈ |μ_wb-δail/(ω_wb² − ω² + 2jζω_wb ω)| A near the 0.09 m (tip differential
+    acceleration about 0.45 g) that 0.6° gives at resonance, within about 25 % between the
+    table points: 5° at 0.7 ω_wb, 3° at 0.85 ω_wb. Rudder: Dutch roll and fuselage bending
+    dips.
     """
     deg = np.pi / 180.0
     dr, wb, fb = modes.omega_dr, modes.omega_wb, modes.omega_fb
     roll = (
-        (0.05, 0.7 * dr, dr, 1.4 * dr, 0.7 * wb, wb, 1.3 * wb, 40.0),
-        tuple(deg * a for a in (8.0, 6.0, 5.0, 4.0, 1.5, 0.6, 1.0, 1.0)),
+        (0.05, dr, 0.7 * wb, 0.85 * wb, wb, 1.3 * wb, 40.0),
+        tuple(deg * a for a in (10.0, 8.0, 5.0, 3.0, 0.6, 1.0, 1.0)),
     )
     rudder = (
         (0.05, 0.7 * dr, dr, 1.4 * dr, 5.0, 0.75 * fb, fb, 1.3 * fb, 40.0),
@@ -678,9 +708,9 @@ def seed002_maneuvers() -> tuple[ManeuverSpec, ...]:
 
 SEED002_NOISE = {
     "beta": SensorNoise(0.0005, 0.001),
-    "p": SensorNoise(0.0005, 0.0002),
-    "r": SensorNoise(0.0005, -0.0002),
-    "phi": SensorNoise(0.0005),
+    "p": SensorNoise(0.000175, 0.00002),
+    "r": SensorNoise(0.000175, -0.00002),
+    "phi": SensorNoise(0.000175),
     "ay": SensorNoise(0.02, 0.01),
     "daz_wt": SensorNoise(0.05),
     "day_fs": SensorNoise(0.05),
@@ -688,8 +718,13 @@ SEED002_NOISE = {
     "flaperon": SensorNoise(0.0002),
     "rudder": SensorNoise(0.0002),
 }
-"""Sensor errors (assumptions): 0.03° or 0.03°/s on β, p, r, φ, 0.02 m/s² on a_y, 0.05 m/s² on
-the differential accelerometers, 0.01° on surface positions; small biases on β, p, r, a_y."""
+"""Sensor errors (assumptions). Body rates and roll attitude from a transport IRU/ADIRU
+(ring-laser gyros): their random walk (of order 0.001–0.003 °/√h for navigation-grade gyros)
+is negligible at 20 Hz, so what is left is the resolution of the recorded words and airframe
+vibration at the mounting, taken as 0.01 °/s on p, r and 0.01° on φ, white; rate biases of
+0.001 °/s (a gyro bias of a few °/h; they do not affect the frequency responses). Vane β
+0.03° with a 0.06° bias (local flow, vane resolution), 0.02 m/s² on a_y, 0.05 m/s² on the
+differential accelerometers, 0.01° on the surface position transducers."""
 
 
 def seed002_campaign(

@@ -61,7 +61,7 @@ def window_study_figure(
     matplotlib.figure.Figure
         Two stacked axes: damping and frequency relative to the longest window [%].
     """
-    fig, (top, bottom) = stacked_axes(2, 3.0, 7.0)
+    fig, (top, bottom) = stacked_axes(2, 3.4, 7.0)
     windows = np.array([row.window for row in rows])
     damping = np.array([row.damping_vs_longest for row in rows])
     frequency = np.array([row.frequency_vs_longest for row in rows])
@@ -83,8 +83,9 @@ def window_study_figure(
         ax.axhline(0.0, color="0.6", linewidth=0.8)
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
-    top.set_ylabel("Δζ vs longest [%]")
-    bottom.set_ylabel("Δω vs longest [%]")
+    top.set_ylabel("Δζ vs longest\nwindow [%]")
+    bottom.set_ylabel("Δω vs longest\nwindow [%]")
+    fig.align_ylabels([top, bottom])
     bottom.set_xlabel("FFT window length [s]")
     top.set_title(title)
     return fig

@@ -7,6 +7,7 @@ import pytest
 
 import flexflight as ff
 from flexflight import catalog
+from flexflight.analysis.root_locus import root_locus
 from flexflight.errors import IdentificationError
 from flexflight.identify.wide_body_lateral import wide_body_lateral
 
@@ -92,3 +93,50 @@ def test_lateral_acceleration_uses_state_derivative(truth) -> None:  # type: ign
 def test_unreachable_window_rule_is_refused() -> None:
     with pytest.raises(IdentificationError, match="window_rule"):
         wide_body_lateral(window_rule=1.0)
+
+
+def _roll_rate_response(structure, omega):  # type: ignore[no-untyped-def]
+    """p/δ_ail of the structure and of its rigid part (Φ_p1 = 0) at ``omega`` [rad/s]."""
+    flexible = structure.frequency_response(None, omega)[0]
+    rigid = structure.with_values({"Phi_p1": 0.0}).frequency_response(None, omega)[0]
+    row, column = structure.outputs.index("p"), structure.inputs.index("aileron")
+    return flexible[row, column], rigid[row, column]
+
+
+def test_wing_bending_raises_magnitude_and_lowers_phase_of_p(truth) -> None:  # type: ignore[no-untyped-def]
+    """Seed 002 Fig. 4: flexibility increases |p/δ_ail| and decreases its phase vs rigid.
+
+    Checked from 2 rad/s up to ω_wb, where the module text's bracket
+    1 − cω²/(ω_wb² − ω²), c = Φ_p1 μ_wb-ail/L_ail < 0, exceeds 1; the resonance peak is
+    1/(2ζ) |c| ≈ 7 (17 dB) over the rigid response (regression of the assumed Φ_p1: ≥ 12 dB).
+    """
+    structure, modes = truth
+    omega = np.linspace(2.0, modes.omega_wb, 40)
+    flexible, rigid = _roll_rate_response(structure, omega)
+    ratio = flexible / rigid
+    assert np.all(np.abs(ratio) > 1.0)
+    assert np.all(np.angle(ratio) < 0.0)
+    assert 20.0 * np.log10(abs(ratio[-1])) > 12.0
+    p = {q.name: q.value for q in structure.parameters}
+    assert p["Phi_p1"] * p["mu_wb_ail"] / p["L_ail"] < 0.0
+
+
+def test_roll_rate_feedback_destabilizes_wing_bending(truth) -> None:  # type: ignore[no-untyped-def]
+    """Seed 002 Fig. 14: δ_ail = −k p (k L_ail > 0, roll damped) lowers ζ_wb as k grows.
+
+    First order (module text): 2ζω_wb + k Φ_p1 μ_wb-ail, so the crossing gain is
+    k = −2ζω_wb/(Φ_p1 μ_wb-ail); the μ_wb-p path shifts it by about L_ail μ_wb-p/(ω_wb μ_wb-ail)
+    ≈ 8 %, hence the 10 % tolerance.
+    """
+    structure, modes = truth
+    p = {q.name: q.value for q in structure.parameters}
+    gains = np.sign(p["L_ail"]) * np.linspace(0.0, 8.0, 401)
+    locus = root_locus(structure.linear_model(), "p", "aileron", gains)
+    wing = locus.branches[:, locus.branch_from(complex(-0.03 * modes.omega_wb, modes.omega_wb))]
+    roll = locus.branches[:, locus.branch_from(complex(-modes.roll_pole, 0.0))]
+    zeta = -wing.real / np.abs(wing)
+    assert np.all(np.diff(zeta) < 0.0)
+    assert np.all(np.diff(roll.real) < 0.0)
+    crossing = next(c for c in locus.crossings() if c.eigenvalue.imag > 0)
+    first_order = -2.0 * p["zeta_wb"] * p["omega_wb"] / (p["Phi_p1"] * p["mu_wb_ail"])
+    assert abs(crossing.gain) == pytest.approx(abs(first_order), rel=0.1)
