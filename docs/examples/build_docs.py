@@ -28,6 +28,7 @@ SCRIPTS = (
     ("identification_figures.py", []),
     ("compatibility_figures.py", []),
     ("output_error_figures.py", []),
+    ("filter_error_figures.py", []),
     ("state_space_fit_figures.py", []),
     ("wide_body_campaign.py", []),
     ("wide_body_identification.py", []),

@@ -17,18 +17,13 @@ Measured (seeds 0–4, largest |θ̂ − θ|/CR over the 5 parameters): output e
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 import numpy as np
 import pytest
 
 from flexflight.identify.filter_error import estimate_filter_error
 from flexflight.identify.output_error import estimate_output_error
 from flexflight.identify.parameterized_model import LinearStructureModel
-
-sys.path.insert(0, str(Path(__file__).parents[1] / "unit" / "identify"))
-from test_filter_error import TRUTH, _record, _structure
+from gust_short_period import TRUTH, gust_record, gust_structure
 
 GUST = 0.06  # [rad] standard deviation of the sample-held gust angle
 
@@ -36,9 +31,9 @@ GUST = 0.06  # [rad] standard deviation of the sample-held gust angle
 @pytest.mark.parametrize("seed", range(5))
 def test_filter_error_removes_the_turbulence_bias(seed: int) -> None:
     truth = np.array(list(TRUTH.values()))
-    records = [_record(seed, gust=GUST)]
-    oe = estimate_output_error(LinearStructureModel(_structure()), records)
-    fe = estimate_filter_error(_structure(), records, process_noise_inputs=["ag"])
+    records = [gust_record(seed, gust=GUST)]
+    oe = estimate_output_error(LinearStructureModel(gust_structure()), records)
+    fe = estimate_filter_error(gust_structure(), records, process_noise_inputs=["ag"])
     assert oe.converged and fe.converged, fe.message
     assert np.max(np.abs(oe.estimate - truth) / oe.cramer_rao) > 4.0
     np.testing.assert_array_less(np.abs(fe.estimate - truth), 3.0 * fe.cramer_rao)

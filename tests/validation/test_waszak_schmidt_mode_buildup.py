@@ -8,7 +8,7 @@ aircraft with all four modes dynamic, simulated at 150 m/s and 3000 m with RK4 a
 two 6 s records at 50 Hz (3-2-1-1 and doublet of 1.5° elevator) through a first-order
 actuator (τ = 0.05 s) whose surface position is the measured input; white sensor noise on
 q, θ, n_z and α. No turbulence: unmeasured turbulence is process noise that output error
-cannot separate from the derivatives (the filter-error method is not implemented; the docs
+cannot separate from the derivatives (filter error exists for linear models only; the docs
 page ``flexible-identification.md`` shows that bias with light Dryden turbulence). Estimated:
 CZα, Cmα, Cmq, Cmδe, started 20 % off the truth. Steps: rigid, + quasi-static mode1,
 + dynamic mode1 (modes 2–4 stay off in the model).

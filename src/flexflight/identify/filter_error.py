@@ -67,18 +67,18 @@ from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.linalg import LinAlgError, expm, solve_discrete_are, solve_discrete_lyapunov
+from scipy.linalg import LinAlgError, solve_discrete_are, solve_discrete_lyapunov
 
 from flexflight.errors import ConvergenceError, IdentificationError
-from flexflight.identify.linear_structure import LinearStructure, StateSpaceMatrices
+from flexflight.identify.linear_structure import LinearStructure
 from flexflight.identify.output_error import (
     STEPS,
+    MeasurementProblem,
     Minimization,
-    _Layout,
-    _percent,
-    _Problem,
-    _unknown_names,
+    UnknownLayout,
     minimize,
+    relative_percent,
+    unknown_names,
 )
 from flexflight.identify.parameterized_model import LinearStructureModel, ManeuverRecord
 
@@ -213,7 +213,7 @@ class FilterErrorResult:
     @property
     def percentages(self) -> FloatArray:
         """Relative Cramér–Rao bounds 100·σ/|θ̂| [%]."""
-        return _percent(self.cramer_rao, self.estimate)
+        return relative_percent(self.cramer_rao, self.estimate)
 
     @property
     def correlation(self) -> FloatArray:
@@ -288,9 +288,9 @@ class _FilterObjective:
     def __init__(
         self,
         structure: LinearStructure,
-        problem: _Problem,
+        problem: MeasurementProblem,
         noise_index: Sequence[int],
-        layout: _Layout,
+        layout: UnknownLayout,
         variance: FloatArray,
     ) -> None:
         self.structure = structure
@@ -324,7 +324,7 @@ class _FilterObjective:
         c = mats.C[:, problem.model_fit]
         d = mats.D_total[:, problem.model_fit]
         n = c.shape[-1]
-        phi, hold, ramp = _discretize(mats, record.sample_interval)
+        phi, hold, ramp = mats.discretized(record.sample_interval)
         gamma_w = hold[:, :, self.noise_index] * sigma[:, None, :]
         d_w = d[:, :, self.noise_index] * sigma[:, None, :]
         gains = np.zeros((local.shape[0], n, layout.n_fit))
@@ -530,7 +530,7 @@ def estimate_filter_error(
     cleaned = [
         _without(r, noise_index) if r.input_names == structure.inputs else r for r in records
     ]
-    problem = _Problem(
+    problem = MeasurementProblem(
         LinearStructureModel(structure),
         cleaned,
         fitted_outputs,
@@ -562,7 +562,7 @@ def estimate_filter_error(
     objective = _FilterObjective(
         structure, problem, noise_index, layout, np.maximum(variance, floor)
     )
-    oe_names = _unknown_names(problem)
+    oe_names = unknown_names(problem)
     names = oe_names[:n_theta] + [f"sigma[{n}]" for n in noise] + oe_names[n_theta:]
     run = minimize(objective, p, names, method, max_iterations, tolerance, progress)
     return _result(objective, run.estimate, noise, run, method)
@@ -577,25 +577,10 @@ def _without(record: ManeuverRecord, columns: Sequence[int]) -> ManeuverRecord:
     return dataclasses.replace(record, inputs=inputs)
 
 
-def _discretize(mats: StateSpaceMatrices, dt: float) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """Φ, Γ₁ (zero-order hold) and Γ₂ (first-order-hold ramp) for sample interval dt [s].
-
-    The augmented-matrix exponential of :meth:`LinearStructure.simulate`.
-    """
-    a, b = mats.A, mats.B
-    batch, n, n_u = b.shape
-    augmented = np.zeros((batch, n + 2 * n_u, n + 2 * n_u))
-    augmented[:, :n, :n] = a * dt
-    augmented[:, :n, n : n + n_u] = b * dt
-    augmented[:, n : n + n_u, n + n_u :] = np.eye(n_u)
-    transition = expm(augmented)
-    return transition[:, :n, :n], transition[:, :n, n : n + n_u], transition[:, :n, n + n_u :]
-
-
 def _sigma_start(
     structure: LinearStructure,
     theta: FloatArray,
-    problem: _Problem,
+    problem: MeasurementProblem,
     noise_index: Sequence[int],
     variance: FloatArray,
     given: ArrayLike | None,
@@ -610,7 +595,7 @@ def _sigma_start(
             )
         return sigma
     mats = structure.matrices(theta)
-    phi, hold, _ = _discretize(mats, problem.records[0].sample_interval)
+    phi, hold, _ = mats.discretized(problem.records[0].sample_interval)
     if np.max(np.abs(np.linalg.eigvals(phi[0])), initial=0.0) >= 1.0:
         raise IdentificationError(
             f"{LABEL}: the structure is unstable at θ0; give process_noise_start"

@@ -96,6 +96,23 @@ class StateSpaceMatrices:
         """Output matrix on x of ``y = C x + D' u``: ``H0 + H1 A``, shape (b, p, n)."""
         return np.asarray(self.H0 + self.H1 @ self.A)
 
+    def discretized(self, step: float) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """Exact discretization for inputs linear between samples (first-order hold).
+
+        Returns Φ, Γ₁, Γ₂, each with the batch axis, such that over a sample interval
+        ``step`` [s] ``x_{k+1} = Φ x_k + Γ₁ u_k + Γ₂ (u_{k+1} − u_k)`` (Γ₁ alone is the
+        zero-order hold); from ``expm`` of the augmented matrix [[A h, B h, 0], [0, 0, I],
+        [0, 0, 0]].
+        """
+        a, b = self.A, self.B
+        batch, n, m = b.shape
+        augmented = np.zeros((batch, n + 2 * m, n + 2 * m))
+        augmented[:, :n, :n] = a * step
+        augmented[:, :n, n : n + m] = b * step
+        augmented[:, n : n + m, n + m :] = np.eye(m)
+        transition = expm(augmented)
+        return transition[:, :n, :n], transition[:, :n, n : n + m], transition[:, :n, n + m :]
+
     @property
     def D_total(self) -> FloatArray:
         """Feed-through ``D + H1 B``, shape (b, p, m)."""
@@ -375,15 +392,7 @@ class LinearStructure:
             raise IdentificationError("simulate needs uniform sample times; resample first")
         u = _delayed(t, u, mats.delays)
         a, b = mats.A, mats.B
-        m = b.shape[-1]
-        augmented = np.zeros((batch, n + 2 * m, n + 2 * m))
-        augmented[:, :n, :n] = a * step
-        augmented[:, :n, n : n + m] = b * step
-        augmented[:, n : n + m, n + m :] = np.eye(m)
-        transition = expm(augmented)
-        phi = transition[:, :n, :n]
-        gamma1 = transition[:, :n, n : n + m]
-        gamma2 = transition[:, :n, n + m :]
+        phi, gamma1, gamma2 = mats.discretized(step)
         x = np.zeros((batch, t.size, n))
         if initial is not None:
             x[:, 0] = np.broadcast_to(np.asarray(initial, dtype=float), (batch, n))

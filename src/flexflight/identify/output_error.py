@@ -135,12 +135,12 @@ class OutputErrorResult:
     @property
     def percentages(self) -> FloatArray:
         """Relative Cramér–Rao bounds 100·σ/|θ̂| [%] (inf for θ̂ = 0)."""
-        return _percent(self.cramer_rao, self.estimate)
+        return relative_percent(self.cramer_rao, self.estimate)
 
     @property
     def percentages_corrected(self) -> FloatArray:
         """Relative corrected bounds 100·σ_c/|θ̂| [%]."""
-        return _percent(self.cramer_rao_corrected, self.estimate)
+        return relative_percent(self.cramer_rao_corrected, self.estimate)
 
     @property
     def correlation(self) -> FloatArray:
@@ -208,13 +208,13 @@ class OutputErrorResult:
         }
 
 
-def _percent(sigma: FloatArray, value: FloatArray) -> FloatArray:
+def relative_percent(sigma: FloatArray, value: FloatArray) -> FloatArray:
     with np.errstate(divide="ignore"):
         return np.asarray(100.0 * sigma / np.abs(value))
 
 
 @dataclass(frozen=True)
-class _Layout:
+class UnknownLayout:
     """Where θ, each maneuver's free x0 and biases sit in the unknown vector p."""
 
     n_theta: int
@@ -247,7 +247,7 @@ class _Layout:
         return p[: self.n_theta], x0, bias
 
 
-class _Problem:
+class MeasurementProblem:
     """Validated inputs of one estimation and the evaluations the iteration needs."""
 
     def __init__(
@@ -322,7 +322,7 @@ class _Problem:
                     f"{len(states)} finite values for {list(states)}"
                 )
             self.base_initial.append(x0)
-        self.layout = _Layout(
+        self.layout = UnknownLayout(
             n_theta=len(model.parameter_names),
             free_index=tuple(states.index(n) for n in free_initial),
             n_fit=len(self.fitted),
@@ -525,7 +525,9 @@ def estimate_output_error(
             f"estimate_output_error: max_iterations={max_iterations} must be >= 1 and "
             f"tolerance={tolerance} > 0"
         )
-    problem = _Problem(model, records, fitted_outputs, free_initial, initial, biases, sensitivity)
+    problem = MeasurementProblem(
+        model, records, fitted_outputs, free_initial, initial, biases, sensitivity
+    )
     theta0 = np.asarray(model.start if start is None else start, dtype=float)
     if theta0.shape != (problem.layout.n_theta,) or not np.all(np.isfinite(theta0)):
         raise IdentificationError(
@@ -535,7 +537,7 @@ def estimate_output_error(
     p = problem.start_vector(theta0)
     objective = _OutputErrorObjective(problem, p)
     run = minimize(
-        objective, p, _unknown_names(problem), method, max_iterations, tolerance, progress
+        objective, p, unknown_names(problem), method, max_iterations, tolerance, progress
     )
     return _result(
         problem,
@@ -663,7 +665,7 @@ class _OutputErrorObjective:
 
     label = "output error"
 
-    def __init__(self, problem: _Problem, p: FloatArray) -> None:
+    def __init__(self, problem: MeasurementProblem, p: FloatArray) -> None:
         self.problem = problem
         v = problem.residuals(p)
         if not _finite(v):
@@ -700,7 +702,7 @@ class _OutputErrorObjective:
         return change, _likelihood(v, self.variance, self.problem.samples)
 
 
-def _unknown_names(problem: _Problem) -> list[str]:
+def unknown_names(problem: MeasurementProblem) -> list[str]:
     """Names of the entries of p, for messages."""
     names = list(problem.model.parameter_names)
     states = problem.model.initial_names
@@ -712,7 +714,7 @@ def _unknown_names(problem: _Problem) -> list[str]:
 
 
 def _result(
-    problem: _Problem,
+    problem: MeasurementProblem,
     p: FloatArray,
     variance: FloatArray,
     history: list[float],

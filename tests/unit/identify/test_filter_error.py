@@ -15,70 +15,16 @@ from scipy.signal import cont2discrete
 
 from flexflight.errors import IdentificationError
 from flexflight.identify.filter_error import estimate_filter_error, steady_state_filter
-from flexflight.identify.linear_structure import LinearStructure, Parameter
 from flexflight.identify.output_error import estimate_output_error
 from flexflight.identify.parameterized_model import LinearStructureModel, ManeuverRecord
-
-TRUTH = {"Z_a": -1.2, "Z_d": -0.15, "M_a": -4.0, "M_q": -1.5, "M_d": -6.0}
-DT = 0.04  # [s]
-
-
-def _structure(nz: bool = False, delay: float = 0.0) -> LinearStructure:
-    """α̇ = Z_α(α + α_g) + q + Z_δ δ, q̇ = M_α(α + α_g) + M_q q + M_δ δ; optional n_z."""
-    outputs = ("alpha", "q", "nz") if nz else ("alpha", "q")
-    return LinearStructure(
-        states=("alpha", "q"),
-        inputs=("de", "ag"),
-        outputs=outputs,
-        parameters=tuple(Parameter(k, v) for k, v in TRUTH.items()),
-        F={
-            ("alpha", "alpha"): "Z_a",
-            ("alpha", "q"): 1.0,
-            ("q", "alpha"): "M_a",
-            ("q", "q"): "M_q",
-        },
-        G={
-            ("alpha", "de"): "Z_d",
-            ("q", "de"): "M_d",
-            ("alpha", "ag"): "Z_a",
-            ("q", "ag"): "M_a",
-        },
-        H0={("alpha", "alpha"): 1.0, ("q", "q"): 1.0} | ({("nz", "q"): 5.0} if nz else {}),
-        H1={("nz", "alpha"): -5.0} if nz else {},
-        delays={"de": delay} if delay else {},
-    )
-
-
-def _record(seed: int, gust: float = 0.0, nz: bool = False, name: str = "m1") -> ManeuverRecord:
-    """A 3-2-1-1 elevator input, 12 s at 25 Hz, white noise and a sample-held white gust."""
-    structure = _structure(nz)
-    t = np.arange(0.0, 12.0, DT)
-    u = np.zeros((t.size, 2))
-    edges = 1.0 + np.cumsum([0.0, 0.9, 0.6, 0.3, 0.3])
-    for k, sign in enumerate((1, -1, 1, -1)):
-        u[(t >= edges[k]) & (t < edges[k + 1]), 0] = 0.05 * sign
-    rng = np.random.default_rng(seed)
-    u[:, 1] = rng.normal(size=t.size) * gust  # sample-held gust, exact under ZOH below
-    y = structure.simulate(None, t, u * [1.0, 0.0])[0]
-    model = structure.linear_model()
-    phi, gamma, c, d, _ = cont2discrete(
-        (model.A, model.B[:, 1:], model.C, model.D[:, 1:]), DT, method="zoh"
-    )
-    x = np.zeros(2)
-    for k in range(t.size):
-        y[k] += c @ x + d[:, 0] * u[k, 1]
-        x = phi @ x + gamma[:, 0] * u[k, 1]
-    noise = np.array([2e-3, 5e-3, 1e-2][: y.shape[1]])
-    z = y + rng.normal(size=y.shape) * noise
-    measured = u * [1.0, 0.0]  # the gust is not measured
-    return ManeuverRecord(name, t, measured, z, structure.inputs, structure.outputs)
+from gust_short_period import DT, gust_record, gust_structure
 
 
 def test_without_process_noise_inputs_it_is_output_error() -> None:
     """No process-noise input: K = 0, B = R, the same iterations and optimum (to rounding)."""
-    records = [_record(1), _record(2, name="m2")]
-    oe = estimate_output_error(LinearStructureModel(_structure()), records)
-    fe = estimate_filter_error(_structure(), records, process_noise_inputs=())
+    records = [gust_record(1), gust_record(2, name="m2")]
+    oe = estimate_output_error(LinearStructureModel(gust_structure()), records)
+    fe = estimate_filter_error(gust_structure(), records, process_noise_inputs=())
     assert fe.converged and oe.converged
     np.testing.assert_allclose(fe.estimate, oe.estimate, rtol=0, atol=1e-6 * oe.cramer_rao.min())
     np.testing.assert_allclose(fe.cramer_rao, oe.cramer_rao, rtol=1e-6)
@@ -96,9 +42,9 @@ def test_without_turbulence_the_estimate_tends_to_output_error() -> None:
     measurement with margin, and σ̂ below 2·10⁻³ rad is a tenth of the test gust.
     """
     for seed in (3, 5):
-        records = [_record(seed)]
-        oe = estimate_output_error(LinearStructureModel(_structure()), records)
-        fe = estimate_filter_error(_structure(), records, process_noise_inputs=["ag"])
+        records = [gust_record(seed)]
+        oe = estimate_output_error(LinearStructureModel(gust_structure()), records)
+        fe = estimate_filter_error(gust_structure(), records, process_noise_inputs=["ag"])
         assert fe.converged, fe.message
         np.testing.assert_array_less(np.abs(fe.estimate - oe.estimate), 1.5 * oe.cramer_rao)
         assert fe.process_noise[0] < 2e-3
@@ -130,8 +76,8 @@ def test_steady_state_filter_matches_the_riccati_recursion() -> None:
 
 def test_result_filter_is_the_filter_of_the_discretized_estimate() -> None:
     """The reported K, B equal a DARE on scipy's ZOH model at θ̂, σ̂, R̂ (n_z: D_w ≠ 0)."""
-    structure = _structure(nz=True)
-    record = _record(4, gust=0.02, nz=True)
+    structure = gust_structure(nz=True)
+    record = gust_record(4, gust=0.02, nz=True)
     fe = estimate_filter_error(structure, [record], process_noise_inputs=["ag"])
     model = structure.linear_model(fe.estimate)
     phi, gamma, c, d, _ = cont2discrete(
@@ -168,13 +114,15 @@ def test_result_filter_is_the_filter_of_the_discretized_estimate() -> None:
 )
 def test_bad_arguments_are_reported(kwargs: dict[str, object], match: str) -> None:
     with pytest.raises(IdentificationError, match=match):
-        estimate_filter_error(_structure(), [_record(1)], **kwargs)  # type: ignore[arg-type]
+        estimate_filter_error(gust_structure(), [gust_record(1)], **kwargs)  # type: ignore[arg-type]
 
 
 def test_bad_structures_and_records_are_reported() -> None:
     with pytest.raises(IdentificationError, match="delays are not supported"):
-        estimate_filter_error(_structure(delay=0.1), [_record(1)], process_noise_inputs=["ag"])
-    record = _record(1)
+        estimate_filter_error(
+            gust_structure(delay=0.1), [gust_record(1)], process_noise_inputs=["ag"]
+        )
+    record = gust_record(1)
     swapped = ManeuverRecord(
         "m1",
         record.times,
@@ -184,9 +132,9 @@ def test_bad_structures_and_records_are_reported() -> None:
         record.output_names,
     )
     with pytest.raises(IdentificationError, match="in that order"):
-        estimate_filter_error(_structure(), [swapped], process_noise_inputs=["ag"])
+        estimate_filter_error(gust_structure(), [swapped], process_noise_inputs=["ag"])
     with pytest.raises(IdentificationError, match="records is empty"):
-        estimate_filter_error(_structure(), [], process_noise_inputs=["ag"])
-    unstable = _structure().with_values({"M_a": 4.0})
+        estimate_filter_error(gust_structure(), [], process_noise_inputs=["ag"])
+    unstable = gust_structure().with_values({"M_a": 4.0})
     with pytest.raises(IdentificationError, match="unstable"):
         estimate_filter_error(unstable, [record], process_noise_inputs=["ag"])
