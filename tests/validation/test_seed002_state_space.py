@@ -12,26 +12,28 @@ identification does not use. 15 maneuvers, about 2 600 s. Identification in two 
 (pass 2 applies the window rule with the pass-1 modes).
 
 Quantities and tolerances (% of truth). Measured, pass 2, on campaign seeds 1–6 (largest
-|error| over the six, and in Cramér–Rao bounds): ω_fb 0.1 % (≤ 0.5 CR), ω_fb/ω_dr 0.9 %
-(≤ 2.1), ω_dr 1.0 % (≤ 2.9), ω_wb 1.6 % (≤ 6.7), ζ_dr 8.1 % (≤ 2.5), ζ_fb 15.8 % (≤ 1.1),
-1/T_r 22.7 % (≤ 12.9, always low: −4.9 to −22.7 %), ω_wb·T_r 31.4 % (≤ 10.4), ζ_wb 45.3 %
-(−24 to +45 %, ≤ 4.4). The tolerance is that spread rounded up, so that it does not depend on
-which seed is tested: 0.5 % on ω_fb, 2 % on ω_wb, 3 % on ω_dr and ω_fb/ω_dr, 12 % on ζ_dr,
-20 % on ζ_fb, 25 % on 1/T_r, 35 % on ω_wb·T_r, 50 % on ζ_wb. These are wide, and the roll pole
-and wing-bending errors are several bounds: with the wing bending now in p/δ_ail the fit
-trades 1/T_r, Φ_p1 and ζ_wb (Φ_p1 comes out +16 to +83 % on every seed, 1/T_r low); the cause
-is not found (see docs/wide-body-campaign.md). The spiral pole (1/T_s = 0.025 1/s) is not
-determined (−61 to +6 %); it is not tested.
+|error| over the six, and in Cramér–Rao bounds): ω_fb 0.1 % (≤ 0.5 CR), ω_fb/ω_dr 1.0 %
+(≤ 2.2), ω_dr 0.9 % (≤ 2.5), ω_wb 1.6 % (≤ 6.7), ζ_dr 7.1 % (≤ 1.9), ζ_fb 15.8 % (≤ 1.1),
+1/T_r 13.9 % (always low: −3.9 to −13.9 %, ≤ 5.9 CR), ω_wb·T_r 17.9 % (≤ 5.6), ζ_wb 42.8 %
+(−24 to +43 %, ≤ 4.1). The tolerance is that spread rounded up, so that it does not depend on
+which seed is tested: 0.5 % on ω_fb, 2 % on ω_wb, 3 % on ω_dr and ω_fb/ω_dr, 10 % on ζ_dr,
+20 % on ζ_fb and ω_wb·T_r, 15 % on 1/T_r, 50 % on ζ_wb. The reduction may not move a remaining
+parameter by more than one Cramér–Rao bound per step; before that rule it fixed N_ail or N_flp
+(truth about 4 bounds from 0) at 0 and 1/T_r came out −4.9 to −22.7 % (tolerance 25 %, 35 % on
+ω_wb·T_r). The bias left (1/T_r low, Φ_p1 +18 to +83 %) is already in the unreduced fit and
+comes from the roll-surface sweep sets under turbulence (docs/wide-body-campaign.md, "What is
+not solved"). The spiral pole (1/T_s = 0.025 1/s) is not determined (−39 to −4 %); it is not
+tested.
 
 Wing bending in p/δ_ail (seed 002 Figs 4, 8, 14): Φ_p1 must be kept by the reduction with the
 truth's sign, the identified p/δ_ail must rise over its rigid part (Φ_p1 = 0) towards ω_wb
 (≥ 6 dB at the peak; truth 17 dB), and roll-rate feedback δ_ail = −k p (k L_ail > 0) must lower
 ζ_wb monotonically over k = 0–3 rad/(rad/s), to below 0.6 of its open-loop value at k = 3
-(truth 0.47; identified 0.20–0.48 on seeds 1–6).
+(truth 0.47; identified 0.19–0.47 on seeds 1–6).
 
 Window rule: pass 1 (no mode declared, composite weighted by random error) over-predicts ζ_dr
-by +22 to +40 % (4.1–7.6 bounds) on seeds 1–6; the test checks > +15 % for pass 1 and the
-12 % above for pass 2 (seed 002 Table 3: short windows over-predict the damping).
+by +19 to +31 % (4.1–6.2 bounds) on seeds 1–6; the test checks > +15 % for pass 1 and the
+10 % above for pass 2 (seed 002 Table 3: short windows over-predict the damping).
 
 J_ave ≤ 100 (CIFER guideline, note §3). Doublets (Figs 10–11) and automated wheel and rudder
 sweeps (Figs 12–13): J_rms ≤ 2 (Tischler & Remple's 1–2, note §3; 1 deg ↔ 1 deg/s ↔ 1 ft/s²)
@@ -65,12 +67,12 @@ from flexflight.identify.wide_body_lateral import (
 
 FLOWN = [m.name for m in seed002_maneuvers() if not m.name.startswith("manual_wheel_sweep")]
 TOLERANCE_PERCENT = {
-    "zeta_dr": 12.0,
+    "zeta_dr": 10.0,
     "omega_dr": 3.0,
-    "roll_pole": 25.0,
+    "roll_pole": 15.0,
     "omega_wb": 2.0,
     "zeta_wb": 50.0,
-    "wb_ratio": 35.0,
+    "wb_ratio": 20.0,
     "omega_fb": 0.5,
     "zeta_fb": 20.0,
     "fb_ratio": 3.0,

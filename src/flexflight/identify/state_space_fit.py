@@ -497,6 +497,18 @@ class StructureReduction:
         return rows
 
 
+def _largest_shift(before: StateSpaceFit, after: StateSpaceFit) -> tuple[float, str]:
+    """The largest move of a parameter free in both fits, in CR bounds of ``before`` [-]."""
+    index = {n: i for i, n in enumerate(before.parameter_names)}
+    shifts = {
+        n: abs(float(after.parameters[k]) - float(before.parameters[index[n]]))
+        / float(before.cramer_rao[index[n]])
+        for k, n in enumerate(after.parameter_names)
+    }
+    moved = max(shifts, key=lambda n: shifts[n])
+    return shifts[moved], moved
+
+
 def reduce_structure(
     structure: LinearStructure,
     frf: EstimatedFrequencyResponse,
@@ -507,14 +519,21 @@ def reduce_structure(
     max_cost_rise: float = REDUCTION_COST_RISE,
     fixed_values: Mapping[str, float] | None = None,
     keep: Sequence[str] = (),
+    max_shift: float | None = None,
 ) -> StructureReduction:
     """Drop parameters one at a time until all pass CR% <= 20 and I% <= 10 (note §2.5).
 
     Each step fixes the first drop candidate of the current fit (the most insensitive if any
     has I% > 10, else the largest CR%) at its value in ``fixed_values`` (0 by default), then
     re-converges from the current estimates. The reduction stops when no candidate is left,
-    or when the step raises J_ave by more than ``max_cost_rise``; that trial is then kept
+    or when the step raises J_ave by more than ``max_cost_rise``, or moves a remaining
+    parameter by more than ``max_shift`` of its Cramér–Rao bounds; that trial is then kept
     aside as ``rejected`` and the previous model is the result.
+
+    Why the shift test: fixing θ_i at 0 moves a correlated θ_j by about
+    ``t_i ρ_ij CR_j`` (t_i = |θ_i|/CR_i), while J rises by about t_i². A parameter at
+    t_i = 4 (CR% = 25, a drop candidate) costs ΔJ ≈ 16, which the J_ave rule accepts once
+    there are 8 or more pairs, and with ρ_ij = 0.8 it biases θ_j by 3 bounds.
 
     Parameters
     ----------
@@ -526,6 +545,9 @@ def reduce_structure(
         Parameter name → value to fix it at when dropped [its unit]; others are fixed at 0.
     keep
         Parameters never dropped (e.g. modal frequencies, which cannot be 0).
+    max_shift
+        Largest accepted move of any remaining parameter per step, in Cramér–Rao bounds of
+        the fit before the step [-]; ``None``: no limit (the note's rule alone).
 
     Returns
     -------
@@ -568,11 +590,16 @@ def reduce_structure(
         )
         trial = fit_state_space(reduced, frf, **options)
         rise = trial.average_cost - current.average_cost
+        shift, moved = _largest_shift(current, trial)
+        reason = ""
         if rise > max_cost_rise:
+            reason = f"dropping {name} raised J_ave by {rise:.3g} > {max_cost_rise:.3g}"
+        elif max_shift is not None and shift > max_shift:
             reason = (
-                f"dropping {name} raised J_ave by {rise:.3g} > {max_cost_rise:.3g}; "
-                "kept the previous model"
+                f"dropping {name} moved {moved} by {shift:.3g} > {max_shift:.3g} Cramér–Rao bounds"
             )
+        if reason:
+            reason += "; kept the previous model"
             return StructureReduction(
                 tuple(fits), tuple(dropped), tuple(values), trial, name, reason
             )

@@ -32,7 +32,8 @@ flown by :func:`~flexflight.identify.simulated_campaign.fly_campaign` on the tru
    fore-minus-aft fuselage deflection).
 3. **Reduction.** :func:`~flexflight.identify.state_space_fit.reduce_structure` fixes
    insensitive or poorly determined parameters at 0 one at a time while J_ave rises by no
-   more than 2. The modal frequencies and damping ratios are kept.
+   more than 2 and no remaining parameter moves by more than one Cramér–Rao bound
+   (:data:`MAX_PARAMETER_SHIFT`). The modal frequencies and damping ratios are kept.
 4. **Second pass (window rule).** Pass 1 weights the composite windows by random error
    only, which favours the 20- and 40-s windows near the Dutch-roll peak although seed 002
    eq. 2 asks for 11/(ζω) ≈ 90 s: ζ_dr comes out +22 to +40 % on campaign seeds 1–6. Pass 2
@@ -96,6 +97,11 @@ the 360-s roll sets too brought β, r, a_y/δ_ail in as coherent pairs with J_l 
 made the fit diverge on seed 5 (docs/wide-body-campaign.md)."""
 KEPT = ("omega_wb", "zeta_wb", "omega_fb", "zeta_fb")
 """Parameters the reduction never drops (a mode needs its frequency and damping)."""
+MAX_PARAMETER_SHIFT = 1.0
+"""Largest move of a remaining parameter per reduction step, in its Cramér–Rao bounds [-]
+(``reduce_structure(max_shift=...)``). Without it the J_ave rule (ΔJ_ave <= 2 with 15 pairs:
+ΔJ <= 30) let the reduction fix N_ail or N_flp (truth −0.009, −0.005 1/s², about 4 bounds
+from 0) at 0, and that step alone moved 1/T_r by −3 to −7 % (3–6 bounds) on seeds 1, 3, 4, 6."""
 MIN_COHERENT_POINTS = 15
 """Coherent estimation points (γ² ≥ 0.6) a pair's band needs for the pair to be fitted [-]:
 15 points at 3 % spacing span a factor 1.6 in frequency, several half-power bands of the
@@ -567,6 +573,7 @@ def identification_pass(
         frequency_ranges=ranges,
         max_cost_rise=max_cost_rise,
         keep=KEPT,
+        max_shift=MAX_PARAMETER_SHIFT,
     )
     return IdentificationPass(dict(declared_modes), estimates, frf, ranges, reduction)
 

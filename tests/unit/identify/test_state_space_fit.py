@@ -194,3 +194,29 @@ def test_non_finite_model_raises_identification_error() -> None:
     start = structure({**TRUE, "omega_s": np.inf}, m_eta=0.0)
     with pytest.raises(IdentificationError, match=r"starting model produced non-finite.*omega_s"):
         fit_state_space(start, exact_frf(structure(TRUE, m_eta=0.0)))
+
+
+def test_reduction_stops_when_a_drop_moves_a_parameter_beyond_max_shift(
+    noisy_frf: EstimatedFrequencyResponse,
+) -> None:
+    """A drop that moves a remaining parameter by more than ``max_shift`` CR bounds is
+    rejected even when J_ave hardly rises (the seed 002 campaign: fixing N_ail at 0 moved
+    1/T_r by several bounds). The rejected trial's largest shift is above the limit."""
+    start = structure(perturbed_start(3), m_eta=0.5)
+    free = reduce_structure(start, noisy_frf, frequency_ranges=RANGES, keep=("omega_s",))
+    assert len(free.fits) > 1
+    first, second = free.fits[:2]
+    shifts = [
+        abs(second.parameters[k] - first.parameters[first.parameter_names.index(n)])
+        / first.cramer_rao[first.parameter_names.index(n)]
+        for k, n in enumerate(second.parameter_names)
+    ]
+    limit = 0.5 * max(shifts)
+    bounded = reduce_structure(
+        start, noisy_frf, frequency_ranges=RANGES, keep=("omega_s",), max_shift=limit
+    )
+    assert len(bounded.fits) == 1
+    assert bounded.rejected_parameter == free.dropped[0]
+    assert "Cramér–Rao bounds" in bounded.reason
+    assert bounded.rejected is not None
+    assert bounded.rejected.average_cost - first.average_cost <= 2.0
