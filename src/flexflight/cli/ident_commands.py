@@ -58,6 +58,25 @@ def _frequencies(text: str) -> np.ndarray:
         raise FlexflightError(f"--frequencies {text!r}: expected START:STOP:COUNT") from error
 
 
+def _modes(items: Sequence[str]) -> list[tuple[float, float]]:
+    """``ZETA:OMEGA`` items → (ζ [-], ω_n [rad/s]) pairs."""
+    out = []
+    for item in items:
+        zeta, colon, omega = item.partition(":")
+        try:
+            if not colon:
+                raise ValueError
+            value = (float(zeta), quantity("--mode", omega, "frequency"))
+        except ValueError as error:
+            raise FlexflightError(
+                f"--mode {item!r}: expected ZETA:OMEGA, e.g. 0.1:1.1 (ω in rad/s)"
+            ) from error
+        if not (value[0] > 0 and value[1] > 0):
+            raise FlexflightError(f"--mode {item!r}: ζ and ω must be > 0")
+        out.append(value)
+    return out
+
+
 def _records(
     data: FlightData, structure: LinearStructure, names: Sequence[str]
 ) -> list[ManeuverRecord]:
@@ -104,6 +123,13 @@ def ident(
         str, typer.Option(help="START:STOP:COUNT log-spaced [rad/s], e.g. 0.3:20:120")
     ] = "0.3:20:120",
     windows: Annotated[str, typer.Option(help="window lengths [s], comma separated")] = "20,40",
+    mode: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--mode",
+            help="lightly damped mode ZETA:OMEGA [-, rad/s] for the window rule 11/(ζω); repeat",
+        ),
+    ] = None,
     file_units: Units = None,
     maneuver: ManeuverOption = None,
     use: Annotated[
@@ -141,8 +167,9 @@ def ident(
     omega = _frequencies(frequencies)
     lengths = [quantity("--windows", w, "time") for w in windows.split(",")]
     frf = estimate_frequency_response_from_data(
-        data, in_names, out_names, omega, lengths, maneuvers=identified or None
-    )
+        data, in_names, out_names, omega, lengths, maneuvers=identified or None,
+        modes=_modes(mode or []),
+    )  # fmt: skip
     summary: dict[str, Any] = _frf_summary(frf)
     summary["maneuvers"] = {"identified": identified, "verified": held_out}
     plots = out is not None or plot is not None
@@ -306,6 +333,8 @@ def _print(summary: dict[str, Any], frf: EstimatedFrequencyResponse) -> None:
             console.print(
                 f"{y}/{u}: mean coherence {float(np.nanmean(frf.pair_coherence(y, u))):.3f}"
             )
+    if "fit" in summary:
+        console.print(summary["fit"]["factors"])
     for key in ("fit", "state_space", "verification"):
         if key in summary:
             console.print(summary[key]["guidance"])

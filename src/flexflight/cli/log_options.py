@@ -72,7 +72,8 @@ def maneuvers(items: Sequence[str]) -> tuple[Maneuver, ...]:
 def read_log(
     log: Path, channels: Sequence[str], file_units: dict[str, str], segments: Sequence[str]
 ) -> FlightData:
-    """The named channels of a log in SI, with the ``--maneuver`` segments attached."""
+    """The named channels of a log in SI, with the ``--maneuver`` segments attached (without
+    them, the maneuvers stored in the file: netCDF logs written by flexflight keep theirs)."""
     channel_map = {n: n for n in dict.fromkeys(channels)}
     unknown = sorted(set(file_units) - set(channel_map))
     if unknown:
@@ -84,8 +85,9 @@ def read_log(
         data = read_mat(log, channel_map, file_units)
     else:
         data = read_csv(log, channel_map, file_units)
+    attached = maneuvers(segments) if segments else data.maneuvers
     try:
-        return FlightData(data.times, data.channels, data.units, maneuvers(segments), data.metadata)
+        return FlightData(data.times, data.channels, data.units, attached, data.metadata)
     except ValueError as error:
         raise FlexflightError(f"{log}: {error}") from error
 

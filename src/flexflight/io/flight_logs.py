@@ -1,4 +1,5 @@
-"""Readers of flight-test logs (CSV, netCDF/HDF5, MATLAB) into :class:`FlightData`.
+"""Readers of flight-test logs (CSV, netCDF/HDF5, MATLAB) into :class:`FlightData`, and a
+netCDF writer that keeps the maneuvers.
 
 Every reader takes a channel map (name in the file → flexflight name) and the unit of each
 channel as stored in the file (``"deg"``, ``"ft"``, ``"deg/s"``, ``"kt"``); values are converted
@@ -18,10 +19,14 @@ import scipy.io
 import xarray as xr
 
 from flexflight.errors import FlexflightError
+from flexflight.io.results import atomic_write
 from flexflight.io.units import DIMENSIONS, UnitsError, to_si
 from flexflight.model.flight_data import FlightData, Maneuver
 
 PathLike = str | os.PathLike[str]
+
+MANEUVER_VARIABLES = ("maneuver_name", "maneuver_start", "maneuver_end")
+"""netCDF variables (dimension ``maneuver``) holding the segments of a written record."""
 
 
 class FlightLogError(FlexflightError, ValueError):
@@ -137,7 +142,7 @@ def read_netcdf(
     run
         Run index for variables with a ``run`` dimension.
     maneuvers
-        Segments [s] to attach.
+        Segments [s] to attach; default: those stored in the file by :func:`write_netcdf`.
     """
     file = Path(path)
     with xr.open_dataset(file) as dataset:
@@ -152,9 +157,57 @@ def read_netcdf(
             columns[str(name)] = selected.to_numpy()
             found[str(name)] = str(variable.attrs.get("units", "-"))
         time_unit = str(dataset["time"].attrs.get("units", "s"))
+        stored = _stored_maneuvers(dataset, file)
     given = dict(units or {})
     merged = {n: given.get(n, found.get(f, "-")) for f, n in channel_map.items()}
-    return _flight_data(file, columns, "time", time_unit, channel_map, merged, maneuvers, "netcdf")
+    segments = maneuvers or stored
+    return _flight_data(file, columns, "time", time_unit, channel_map, merged, segments, "netcdf")
+
+
+def _stored_maneuvers(dataset: xr.Dataset, file: Path) -> tuple[Maneuver, ...]:
+    """The maneuvers :func:`write_netcdf` stored, if any."""
+    if not all(name in dataset.variables for name in MANEUVER_VARIABLES):
+        return ()
+    names, starts, ends = (dataset[v].to_numpy() for v in MANEUVER_VARIABLES)
+    try:
+        return tuple(
+            Maneuver(str(n), float(a), float(b))
+            for n, a, b in zip(names, starts, ends, strict=True)
+        )
+    except ValueError as error:
+        raise FlightLogError(f"{file}: stored maneuvers: {error}") from error
+
+
+def write_netcdf(data: FlightData, path: PathLike) -> Path:
+    """Write flight data (SI, with units attributes) and its maneuvers to netCDF, atomically.
+
+    :func:`read_netcdf` reads the file back with the units and maneuvers (channel names as
+    variable names). Provenance metadata are stored as global attributes.
+    """
+    variables: dict[str, object] = {
+        name: ("time", np.asarray(values), {"units": data.units[name]})
+        for name, values in data.channels.items()
+    }
+    clash = sorted(set(variables) & {"time", *MANEUVER_VARIABLES})
+    if clash:
+        raise FlightLogError(f"{path}: channel names {clash} are reserved in flight-log files")
+    variables["maneuver_name"] = ("maneuver", np.array([m.name for m in data.maneuvers], dtype=str))
+    variables["maneuver_start"] = (
+        "maneuver",
+        np.array([m.start for m in data.maneuvers]),
+        {"units": "s"},
+    )
+    variables["maneuver_end"] = (
+        "maneuver",
+        np.array([m.end for m in data.maneuvers]),
+        {"units": "s"},
+    )
+    dataset = xr.Dataset(
+        variables,
+        coords={"time": ("time", np.asarray(data.times), {"units": "s"})},
+        attrs={str(k): str(v) for k, v in data.metadata.items()},
+    )
+    return atomic_write(path, lambda tmp: dataset.to_netcdf(tmp, engine="netcdf4"))
 
 
 def read_mat(
