@@ -3,9 +3,11 @@
 import json
 
 import numpy as np
+import pytest
 from typer.testing import CliRunner
 
 from flexflight.cli.main import app
+from flexflight.identify.frequency_response import WindowLengthWarning
 from flexflight.io.flight_logs import read_netcdf, write_netcdf
 from flexflight.model.flight_data import FlightData, Maneuver
 
@@ -37,14 +39,16 @@ def test_campaign_log_feeds_ident(tmp_path):
     assert result.exit_code == 0, result.output
     summary = json.loads(result.stdout)
     assert [m["name"] for m in summary["maneuvers"]] == chosen.split(",")
-    result = runner.invoke(
-        app,
-        ["ident", str(log), "--input", "rudder", "--output", "beta,r", "--verify",
-         "manual_pedal_doublet_1", "--windows", "40,80", "--frequencies", "0.5:5:30",
-         "--mode", "0.107:1.14", "--json"],
-    )  # fmt: skip
+    with pytest.warns(WindowLengthWarning, match="11/"):  # 80 s < 11/(ζω) = 90 s: told
+        result = runner.invoke(
+            app,
+            ["ident", str(log), "--input", "rudder", "--output", "beta,r", "--verify",
+             "manual_pedal_doublet_1", "--windows", "40,80", "--frequencies", "0.5:5:30",
+             "--mode", "0.107:1.14", "--json"],
+        )  # fmt: skip
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
     assert data["maneuvers"]["identified"] == chosen.split(",")[:2]
+    assert data["window_check_passed"] is False and "over-predicted" in data["warnings"][0]
     coherence = np.array(data["pairs"][0]["coherence"], dtype=float)
     assert np.nanmax(coherence) > 0.9
