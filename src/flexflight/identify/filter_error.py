@@ -63,13 +63,13 @@ import dataclasses
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from types import MappingProxyType
-from typing import Any, Literal
+from typing import Any, ClassVar, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.linalg import LinAlgError, solve_discrete_are, solve_discrete_lyapunov
 
-from flexflight.errors import ConvergenceError, IdentificationError
+from flexflight.errors import IdentificationError
 from flexflight.identify.linear_structure import LinearStructure
 from flexflight.identify.output_error import (
     STEPS,
@@ -77,10 +77,10 @@ from flexflight.identify.output_error import (
     Minimization,
     UnknownLayout,
     minimize,
-    relative_percent,
     unknown_names,
 )
 from flexflight.identify.parameterized_model import LinearStructureModel, ManeuverRecord
+from flexflight.identify.time_domain_estimate import TimeDomainEstimate
 
 FloatArray = NDArray[np.float64]
 
@@ -145,87 +145,40 @@ def steady_state_filter(
 
 
 @dataclass(frozen=True)
-class FilterErrorResult:
+class FilterErrorResult(TimeDomainEstimate):
     """A filter-error estimate with its accuracy, noise statistics and innovations.
+
+    The fields of :class:`~flexflight.identify.time_domain_estimate.TimeDomainEstimate`
+    (``covariance`` is F⁻¹ over [θ, σ], (n_θ+n_w, n_θ+n_w); ``initial`` holds x̂_0), and:
 
     Parameters
     ----------
-    parameter_names
-        Names of θ (the free structure parameters).
-    estimate, cramer_rao
-        θ̂ and its Cramér–Rao bounds [parameter units], (n_θ,).
     process_noise_inputs
         Inputs that carry the disturbance, in the order of ``process_noise``.
     process_noise, process_noise_cramer_rao
         σ̂ (standard deviation of the sample-held disturbance, ≥ 0) and its CR bound
         [input units], (n_w,).
-    covariance
-        F⁻¹ over [θ, σ] (initial states and biases marginalised out), (n_θ+n_w, n_θ+n_w).
     measurement_noise
         R̂, diagonal [output units²], (n_fit, n_fit).
     constrained_outputs
         Fitted outputs whose R̂ is held at the positivity floor.
-    fitted_outputs, initial_names, free_initial
-        Outputs in the filter and cost; model states; states whose x̂_0 was estimated.
-    initial, initial_cramer_rao, biases, bias_cramer_rao
-        Maneuver → x̂_0 (n_x,) and biases (n_fit,) with CR bounds (0 where not estimated).
     kalman_gain, innovation_covariance
         Maneuver → K (n_x, n_fit) and B (n_fit, n_fit) at the estimate.
     predicted, innovations
         Maneuver → one-step predicted outputs (biases included) and ν = z − ẑ, (n_t, n_fit).
-    cost_history
-        J at the start and after every accepted step [-].
-    iterations, converged, message, method
-        As :class:`~flexflight.identify.output_error.OutputErrorResult`.
     """
 
-    parameter_names: tuple[str, ...]
-    estimate: FloatArray
-    cramer_rao: FloatArray
+    LABEL: ClassVar[str] = "filter error"
+
     process_noise_inputs: tuple[str, ...]
     process_noise: FloatArray
     process_noise_cramer_rao: FloatArray
-    covariance: FloatArray
     measurement_noise: FloatArray
     constrained_outputs: tuple[str, ...]
-    fitted_outputs: tuple[str, ...]
-    initial_names: tuple[str, ...]
-    free_initial: tuple[str, ...]
-    initial: Mapping[str, FloatArray]
-    initial_cramer_rao: Mapping[str, FloatArray]
-    biases: Mapping[str, FloatArray]
-    bias_cramer_rao: Mapping[str, FloatArray]
     kalman_gain: Mapping[str, FloatArray]
     innovation_covariance: Mapping[str, FloatArray]
     predicted: Mapping[str, FloatArray]
     innovations: Mapping[str, FloatArray]
-    cost_history: tuple[float, ...]
-    iterations: int
-    converged: bool
-    message: str
-    method: str
-
-    @property
-    def values(self) -> dict[str, float]:
-        """θ̂ by name [parameter units]."""
-        return {n: float(v) for n, v in zip(self.parameter_names, self.estimate, strict=True)}
-
-    @property
-    def percentages(self) -> FloatArray:
-        """Relative Cramér–Rao bounds 100·σ/|θ̂| [%]."""
-        return relative_percent(self.cramer_rao, self.estimate)
-
-    @property
-    def correlation(self) -> FloatArray:
-        """Correlation of [θ̂, σ̂], shape (n_θ+n_w, n_θ+n_w)."""
-        scale = np.sqrt(np.diag(self.covariance))
-        return np.asarray(self.covariance / np.outer(scale, scale))
-
-    def require_converged(self) -> FilterErrorResult:
-        """This result, or :class:`ConvergenceError` with the message when it did not converge."""
-        if not self.converged:
-            raise ConvergenceError(f"filter error did not converge: {self.message}")
-        return self
 
     def to_dict(self) -> dict[str, Any]:
         """Plain-Python summary for JSON reports (no time histories)."""

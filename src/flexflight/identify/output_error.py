@@ -36,14 +36,15 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from types import MappingProxyType
-from typing import Any, Literal, Protocol
+from typing import Any, ClassVar, Literal, Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from flexflight.errors import ConvergenceError, IdentificationError
+from flexflight.errors import IdentificationError
 from flexflight.identify.coloured_residuals import coloured_information
 from flexflight.identify.parameterized_model import ManeuverRecord, ParameterizedModel
+from flexflight.identify.time_domain_estimate import TimeDomainEstimate, relative_percent
 
 FloatArray = NDArray[np.float64]
 
@@ -56,103 +57,38 @@ STEPS = {"central": 1e-5, "forward": 1e-6}
 
 
 @dataclass(frozen=True)
-class OutputErrorResult:
+class OutputErrorResult(TimeDomainEstimate):
     """An output-error estimate with its accuracy and the fit of every maneuver.
+
+    The fields of :class:`~flexflight.identify.time_domain_estimate.TimeDomainEstimate`
+    (``covariance`` is F⁻¹ restricted to θ, shape (n_θ, n_θ)), and:
 
     Parameters
     ----------
-    parameter_names
-        Names of θ (the model parameters shared by the maneuvers).
-    estimate
-        θ̂ [parameter units], shape (n_θ,).
-    cramer_rao
-        Cramér–Rao bounds sqrt(diag F⁻¹) of θ̂ [parameter units], shape (n_θ,).
     cramer_rao_corrected
         Bounds corrected for coloured residuals (Morelli & Klein) [parameter units], (n_θ,).
-    covariance
-        F⁻¹ restricted to θ [parameter units²], shape (n_θ, n_θ) (initial states and biases
-        marginalised out).
     residual_covariance
         R̂, diagonal, shape (n_fit, n_fit) [output units²], rows ``fitted_outputs``.
-    fitted_outputs
-        Outputs in the cost, in the order of R̂ and of the biases.
     output_names
         All model outputs: the columns of ``simulated`` and ``residuals``.
-    initial_names
-        Model states of ``initial`` (all of ``model.initial_names``).
-    free_initial
-        The states whose x0 was estimated per maneuver.
-    initial
-        Maneuver → x0 [state units], shape (n_x0,), estimated entries included.
-    initial_cramer_rao
-        Maneuver → CR bounds of x0 (0 where held), shape (n_x0,).
-    biases
-        Maneuver → output biases [output units], shape (n_fit,) (zeros when not estimated).
-    bias_cramer_rao
-        Maneuver → CR bounds of the biases (0 when not estimated), shape (n_fit,).
     simulated
         Maneuver → model outputs with the biases added [output units], (n_t, n_y).
     residuals
         Maneuver → measured − simulated (n_t, n_y); NaN for outputs the record lacks.
-    cost_history
-        J (negative log-likelihood without the 2π constant) at the start and after every
-        accepted step [-].
-    iterations
-        Accepted steps.
-    converged, message
-        Whether the convergence criteria were met, and why it stopped.
-    method
-        ``"gauss-newton"`` or ``"levenberg-marquardt"``.
     """
 
-    parameter_names: tuple[str, ...]
-    estimate: FloatArray
-    cramer_rao: FloatArray
+    LABEL: ClassVar[str] = "output error"
+
     cramer_rao_corrected: FloatArray
-    covariance: FloatArray
     residual_covariance: FloatArray
-    fitted_outputs: tuple[str, ...]
     output_names: tuple[str, ...]
-    initial_names: tuple[str, ...]
-    free_initial: tuple[str, ...]
-    initial: Mapping[str, FloatArray]
-    initial_cramer_rao: Mapping[str, FloatArray]
-    biases: Mapping[str, FloatArray]
-    bias_cramer_rao: Mapping[str, FloatArray]
     simulated: Mapping[str, FloatArray]
     residuals: Mapping[str, FloatArray]
-    cost_history: tuple[float, ...]
-    iterations: int
-    converged: bool
-    message: str
-    method: str
-
-    @property
-    def values(self) -> dict[str, float]:
-        """θ̂ by name [parameter units]."""
-        return {n: float(v) for n, v in zip(self.parameter_names, self.estimate, strict=True)}
-
-    @property
-    def percentages(self) -> FloatArray:
-        """Relative Cramér–Rao bounds 100·σ/|θ̂| [%] (inf for θ̂ = 0)."""
-        return relative_percent(self.cramer_rao, self.estimate)
 
     @property
     def percentages_corrected(self) -> FloatArray:
         """Relative corrected bounds 100·σ_c/|θ̂| [%]."""
         return relative_percent(self.cramer_rao_corrected, self.estimate)
-
-    @property
-    def correlation(self) -> FloatArray:
-        """Correlation of the estimates ρ_ij = P_ij/sqrt(P_ii P_jj), shape (n_θ, n_θ)."""
-        scale = np.sqrt(np.diag(self.covariance))
-        return np.asarray(self.covariance / np.outer(scale, scale))
-
-    def require_converged(self) -> OutputErrorResult:
-        """This result, or :class:`ConvergenceError` with the message when it did not converge."""
-        if not self.converged:
-            raise ConvergenceError(f"output error did not converge: {self.message}")
-        return self
 
     def table(self) -> str:
         """Markdown table: estimate, CR bound, corrected bound, percentages."""
@@ -206,11 +142,6 @@ class OutputErrorResult:
             },
             "correlation": self.correlation.tolist(),
         }
-
-
-def relative_percent(sigma: FloatArray, value: FloatArray) -> FloatArray:
-    with np.errstate(divide="ignore"):
-        return np.asarray(100.0 * sigma / np.abs(value))
 
 
 @dataclass(frozen=True)
