@@ -120,6 +120,7 @@ def main() -> None:
             dynamic=dynamic,
             start=start,
             max_iterations=15,
+            compiled=True,
             progress=progress,
         )
         print(f"\n## {label}\n\n{estimate_table(results[label], truth)}\n")

@@ -97,6 +97,7 @@ def campaign() -> tuple[BuildupResult, dict[str, float]]:
         dynamic=1,
         start={name: 1.2 * value for name, value in truth.items()},
         max_iterations=15,
+        compiled=True,  # equal to the numpy RK4 to round-off (tests/unit/identify)
     )
     return result, truth
 

@@ -583,8 +583,10 @@ def _rk4_batch(
     commands: FloatArray,
     states: FloatArray,
     failed: IntArray,
+    linear: bool,
 ) -> None:
-    """Classical RK4 of every run over ``times``, inputs held over each step.
+    """Classical RK4 of every run over ``times``, inputs held over each step or (``linear``)
+    interpolated linearly to the stage times (mid-step mean, end-of-step sample).
 
     Runs are independent and integrated in parallel; ``states`` [n_t, k, n_x]
     receives the trajectories and ``failed[j]`` the step at which run ``j``
@@ -602,6 +604,9 @@ def _rk4_batch(
         k3 = np.empty(n_x)
         k4 = np.empty(n_x)
         stage = np.empty(n_x)
+        n_u = commands.shape[2]
+        u_mid = np.empty(n_u)
+        u_end = np.empty(n_u)
         states[0, j, :] = x0[j]
         failed[j] = -1
         for n in range(n_t - 1):
@@ -609,16 +614,19 @@ def _rk4_batch(
             half = dt / 2
             x = states[n, j]
             u = commands[n, j]
+            for i in range(n_u):
+                u_end[i] = commands[n + 1, j, i] if linear else u[i]
+                u_mid[i] = 0.5 * (u[i] + u_end[i])
             ok = _derivative_one(p, x, u, k1, work, iwork)
             for i in range(n_x):
                 stage[i] = x[i] + half * k1[i]
-            ok = ok and _derivative_one(p, stage, u, k2, work, iwork)
+            ok = ok and _derivative_one(p, stage, u_mid, k2, work, iwork)
             for i in range(n_x):
                 stage[i] = x[i] + half * k2[i]
-            ok = ok and _derivative_one(p, stage, u, k3, work, iwork)
+            ok = ok and _derivative_one(p, stage, u_mid, k3, work, iwork)
             for i in range(n_x):
                 stage[i] = x[i] + dt * k3[i]
-            ok = ok and _derivative_one(p, stage, u, k4, work, iwork)
+            ok = ok and _derivative_one(p, stage, u_end, k4, work, iwork)
             if not ok:
                 failed[j] = n
                 states[n + 1 :, j, :] = math.nan
@@ -684,7 +692,13 @@ def derivative_compiled(p: CompiledParameters, x: object, u: object) -> FloatArr
     return out
 
 
-def rk4_compiled(p: CompiledParameters, times: object, x0: object, commands: object) -> FloatArray:
+def rk4_compiled(
+    p: CompiledParameters,
+    times: object,
+    x0: object,
+    commands: object,
+    linear_inputs: bool = False,
+) -> FloatArray:
     """Compiled fixed-step RK4, the whole time loop in machine code.
 
     Same steps as :func:`flexflight.core.integrators.rk4` with
@@ -701,6 +715,9 @@ def rk4_compiled(p: CompiledParameters, times: object, x0: object, commands: obj
         Initial states [k, n_x].
     commands
         Inputs [n_t, k, n_u], held over each step.
+    linear_inputs
+        Interpolate the inputs linearly between the samples instead (the mid-step stages
+        see the mean of the step's two samples, the last stage the next sample).
 
     Returns
     -------
@@ -724,7 +741,7 @@ def rk4_compiled(p: CompiledParameters, times: object, x0: object, commands: obj
         )
     states = np.empty((t.size, *x_array.shape))
     failed = np.empty(x_array.shape[0], dtype=np.int64)
-    _rk4_batch(p, t, x_array, u_array, states, failed)
+    _rk4_batch(p, t, x_array, u_array, states, failed, bool(linear_inputs))
     runs = np.flatnonzero(failed >= 0)
     if runs.size:
         run = int(runs[0])

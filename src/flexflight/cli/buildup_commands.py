@@ -61,6 +61,9 @@ def buildup(
     fitted: Annotated[
         str | None, typer.Option(help="outputs in the cost (default all --output)")
     ] = None,
+    compiled: Annotated[
+        bool, typer.Option(help="compiled (numba) RK4; --no-compiled for the numpy one")
+    ] = True,
     mass_case: MassCase = None,
     speed: Speed = None,
     altitude: Altitude = None,
@@ -98,6 +101,7 @@ def buildup(
         outputs=out_names,
         fitted_outputs=names(fitted, "--fitted") if fitted else None,
         dynamic=dynamic,
+        compiled=compiled,
         progress=lambda message: progress_console.print(message),
     )
     summary = _summary(result)

@@ -152,6 +152,7 @@ def mode_buildup(
     dynamic: int | Sequence[str] = 0,
     start: Mapping[str, float] | None = None,
     substeps: int = 1,
+    compiled: bool = False,
     max_iterations: int = 20,
     tolerance: float = 1e-4,
     progress: Callable[[str], None] | None = None,
@@ -182,6 +183,9 @@ def mode_buildup(
         Starting derivative values by name (None: the aircraft's).
     substeps
         RK4 steps per sample interval of the model.
+    compiled
+        Integrate with the compiled (numba) RK4 (``AircraftModel(compiled=True)``): the same
+        results to round-off, much faster.
     max_iterations, tolerance
         Output-error settings per step.
     progress
@@ -203,8 +207,9 @@ def mode_buildup(
         system = with_derivatives(build_system(aircraft, mass_case, selection), values)
         point = trim(system, condition).point
         model = AircraftModel(
-            system, point, names, tuple(inputs), tuple(outputs), substeps=substeps
-        )
+            system, point, names, tuple(inputs), tuple(outputs), substeps=substeps,
+            compiled=compiled,
+        )  # fmt: skip
         result = estimate_output_error(
             model,
             records,

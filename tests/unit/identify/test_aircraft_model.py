@@ -106,3 +106,24 @@ def test_bad_names_are_refused(setup) -> None:
     )
     with pytest.raises(IdentificationError, match="needs"):
         model.simulate(model.start[None], np.zeros((1, 4)), record)
+
+
+@pytest.mark.parametrize(("hold", "substeps"), [("linear", 1), ("linear", 2), ("zero-order", 2)])
+def test_compiled_integration_equals_the_numpy_one(setup, hold: str, substeps: int) -> None:
+    """The compiled RK4 (one run per θ row, same stages and input hold) gives the numpy
+    results to round-off (1e-12 of the signal)."""
+    system, point, command = setup
+    times = np.arange(0.0, 3.0 + DT / 2, DT)
+    record = _record(times, command)
+    options = {"substeps": substeps, "input_hold": hold}
+    plain = AircraftModel(system, point.point, PARAMETERS, ("elevator",), OUTPUTS, **options)
+    fast = AircraftModel(
+        system, point.point, PARAMETERS, ("elevator",), OUTPUTS, compiled=True, **options
+    )
+    rng = np.random.default_rng(1)
+    theta = plain.start * (1 + 0.1 * rng.normal(size=(3, len(PARAMETERS))))
+    initial = rng.normal(0, [0.5, 0.5, 0.01, 0.01], (3, 4))
+    expected = plain.simulate(theta, initial, record)
+    np.testing.assert_allclose(
+        fast.simulate(theta, initial, record), expected, rtol=0, atol=1e-12 * np.abs(expected).max()
+    )
