@@ -4,13 +4,28 @@ VENV    := .venv
 BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed
 
-.PHONY: demo test lint bench docs clean
+.PHONY: demo test lock bench docs clean
 
-$(STAMP): pyproject.toml
-	$(PY) -m venv $(VENV)
-	$(BIN)/pip install -q --upgrade pip
-	$(BIN)/pip install -q -e '.[dev,fast,bench]'
+TOOLS   := .tools
+UV      := $(TOOLS)/bin/uv
+export UV_PYTHON := $(PY)
+
+# uv is the one tool installed with pip (pinned, hash-checked); it installs the
+# rest from uv.lock, exactly the versions the suite passed with.
+$(UV): tools/uv-requirements.txt
+	$(PY) -m venv $(TOOLS)
+	$(TOOLS)/bin/pip install -q --require-hashes -r tools/uv-requirements.txt
+	touch $(UV)
+
+$(STAMP): pyproject.toml uv.lock $(UV)
+	@$(UV) lock --check --quiet 2>/dev/null || { \
+	  echo "uv.lock does not match pyproject.toml: run 'make lock' and commit uv.lock" >&2; exit 2; }
+	$(UV) sync --frozen --all-extras --quiet
 	touch $(STAMP)
+
+# Refresh the lock after changing a dependency range in pyproject.toml.
+lock: $(UV)
+	$(UV) lock
 
 demo: $(STAMP)
 	$(BIN)/python -m flexflight.demo --out demo-output
@@ -31,4 +46,4 @@ docs: $(STAMP)
 	OPENBLAS_NUM_THREADS=1 $(BIN)/python docs/examples/build_docs.py
 
 clean:
-	rm -rf $(VENV) demo-output .pytest_cache .mypy_cache .ruff_cache
+	rm -rf $(VENV) $(TOOLS) demo-output .pytest_cache .mypy_cache .ruff_cache

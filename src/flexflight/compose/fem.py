@@ -159,7 +159,7 @@ def _rigid_mass(mass: float, offset: FloatArray, inertia: FloatArray) -> FloatAr
     Its c.g. moves by ``u - S(offset) θ``; ``inertia`` is about its c.g.
     """
     motion = np.hstack([np.eye(3), -_skew(offset)])
-    matrix = mass * motion.T @ motion
+    matrix: FloatArray = mass * motion.T @ motion
     matrix[3:, 3:] += inertia
     return matrix
 

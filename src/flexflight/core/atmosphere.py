@@ -87,7 +87,7 @@ class Atmosphere(NamedTuple):
 
 def geopotential_altitude(geometric_altitude: ArrayLike) -> Array:
     """Geopotential altitude H = r0 Z / (r0 + Z) [m] of a geometric altitude Z [m]."""
-    z = np.asarray(geometric_altitude)
+    z: Array = np.asarray(geometric_altitude, dtype=float)
     return EARTH_RADIUS * z / (EARTH_RADIUS + z)
 
 

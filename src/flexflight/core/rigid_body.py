@@ -41,7 +41,8 @@ def angular_acceleration(
 ) -> Array:
     """dω_b/dt [rad/s²] = I⁻¹ (M − ω × I ω) with the full tensor I [kg m²]."""
     angular_momentum = omega_b @ inertia.T
-    return (moment_b - cross(omega_b, angular_momentum)) @ inertia_inv.T
+    omega_dot: Array = (moment_b - cross(omega_b, angular_momentum)) @ inertia_inv.T
+    return omega_dot
 
 
 def point_acceleration(
@@ -51,4 +52,7 @@ def point_acceleration(
 
     a_P = a_cg + ω̇ × r + ω × (ω × r).
     """
-    return accel_cg_b + cross(omega_dot_b, position_b) + cross(omega_b, cross(omega_b, position_b))
+    acceleration: Array = (
+        accel_cg_b + cross(omega_dot_b, position_b) + cross(omega_b, cross(omega_b, position_b))
+    )
+    return acceleration
