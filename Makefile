@@ -28,7 +28,7 @@ lock: $(UV)
 	$(UV) lock
 
 demo: $(STAMP)
-	$(BIN)/python -m flexflight.demo --out demo-output
+	$(BIN)/python -m flexflight.workflows.demo --out demo-output
 
 test: $(STAMP)
 	$(BIN)/ruff check src tests bench docs/examples

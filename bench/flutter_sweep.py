@@ -3,7 +3,7 @@
 Both in one process, on the same speeds (15–40 m/s at 305 m, re-trimmed at
 every point):
 
-* **batched**: :func:`flexflight.analysis.flutter.flutter_sweep` end to end —
+* **batched**: :func:`flexflight.analysis.stability.flutter.flutter_sweep` end to end —
   ``trim_many``, ``linearize_many``, one stacked ``numpy.linalg.eig``, the
   eigenvector/continuity tracking and the Brent refinement of every
   crossing; its stages are also timed alone;
@@ -55,8 +55,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     from flexflight import catalog
-    from flexflight.analysis.flutter import flutter_sweep
-    from flexflight.analysis.tracking import track
+    from flexflight.analysis.stability.eigen_tracking import track
+    from flexflight.analysis.stability.flutter import flutter_sweep
     from flexflight.assembly.system import build_system
     from flexflight.linearize import linearize, linearize_many
     from flexflight.trim import TrimCondition, trim, trim_many

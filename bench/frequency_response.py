@@ -4,7 +4,7 @@ Ten records of 120 s at 50 Hz, 2 inputs (log sweeps, partly correlated) × 3 out
 second-order system per pair, with noise), five window lengths (10–60 s, 80 % overlap, Hann),
 100 log-spaced frequencies 0.3–15 rad/s. Both paths in one process:
 
-* **estimate_frequency_response**: :func:`flexflight.identify.frequency_response.
+* **estimate_frequency_response**: :func:`flexflight.identify.frequency_domain.frequency_response.
   estimate_frequency_response` (vectorized zoom DFT over all windows, conditioned responses,
   coherence, random error and the composite);
 * **naive loop**: for each record, window length, window and frequency a Python-loop DFT
@@ -76,7 +76,7 @@ def naive(
     times: np.ndarray, inputs: dict[str, np.ndarray], outputs: dict[str, np.ndarray]
 ) -> np.ndarray:
     """Per-window, per-frequency loop DFT; conditioned H per window length, (n_win, n_y, n_u, ω)."""
-    from flexflight.identify.frequency_response import taper
+    from flexflight.identify.frequency_domain.frequency_response import taper
 
     data = np.column_stack([*inputs.values(), *outputs.values()])
     basis = np.column_stack([np.ones_like(times), times - times.mean()])
@@ -111,7 +111,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--write", type=Path, help="write the section to this markdown file")
     args = parser.parse_args(argv)
 
-    from flexflight.identify.frequency_response import estimate_frequency_response
+    from flexflight.identify.frequency_domain.frequency_response import estimate_frequency_response
 
     data = records()
 

@@ -4,8 +4,8 @@ The model is a rigid short period (α, q) with two structural modes (η1, η2) c
 ways, two inputs (elevator, flap) and outputs α, q, η1, η2 (modal strain measurements);
 20 free parameters, simulated data with 5 % white noise, start at ±20 % of the truth.
 
-* **batched**: :func:`flexflight.identify.output_error.estimate_output_error` on a
-  :class:`~flexflight.identify.parameterized_model.LinearStructureModel` — one
+* **batched**: :func:`flexflight.identify.time_domain.output_error.estimate_output_error` on a
+  :class:`~flexflight.identify.structures.parameterized_model.LinearStructureModel` — one
   ``LinearStructure.simulate`` per maneuver and iteration for the nominal and all 40
   perturbed parameter vectors;
 * **naive**: the same estimator (same algorithm, same steps) on a model that simulates every
@@ -30,9 +30,9 @@ import numpy as np
 from report_sections import machine_lines, write_section
 from scipy import signal
 
-from flexflight.identify.linear_structure import LinearStructure, Parameter
-from flexflight.identify.output_error import OutputErrorResult, estimate_output_error
-from flexflight.identify.parameterized_model import LinearStructureModel, ManeuverRecord
+from flexflight.identify.structures.linear_structure import LinearStructure, Parameter
+from flexflight.identify.structures.parameterized_model import LinearStructureModel, ManeuverRecord
+from flexflight.identify.time_domain.output_error import OutputErrorResult, estimate_output_error
 
 AIM = 10.0  # [s] batched estimate
 RATE = 50.0  # [Hz]

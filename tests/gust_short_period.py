@@ -9,8 +9,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.signal import cont2discrete
 
-from flexflight.identify.linear_structure import LinearStructure, Parameter
-from flexflight.identify.parameterized_model import ManeuverRecord
+from flexflight.identify.structures.linear_structure import LinearStructure, Parameter
+from flexflight.identify.structures.parameterized_model import ManeuverRecord
 
 TRUTH = {"Z_a": -1.2, "Z_d": -0.15, "M_a": -4.0, "M_q": -1.5, "M_d": -6.0}
 DT = 0.04  # [s]

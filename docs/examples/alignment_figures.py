@@ -18,8 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from flexflight import catalog
-from flexflight.analysis.alignment import align, mac_matrix, reorder
-from flexflight.analysis.cases import CaseResponse, case_responses, extended_flexible, mode_cases
+from flexflight.analysis.response.alignment import align, mac_matrix, reorder
 from flexflight.assembly.system import build_system
 from flexflight.io.aircraft_file import save_aircraft
 from flexflight.io.results import atomic_write
@@ -28,6 +27,12 @@ from flexflight.model.aircraft import Aircraft
 from flexflight.report.alignment_plots import case_overlay, mac_comparison, mac_heatmap
 from flexflight.report.plots import save_figure
 from flexflight.simulate.inputs import doublet, step
+from flexflight.studies.seed000.mode_cases import (
+    CaseResponse,
+    case_responses,
+    extended_flexible,
+    mode_cases,
+)
 from flexflight.trim import TrimCondition, trim
 
 FIGURES = Path(__file__).resolve().parents[1] / "figures"

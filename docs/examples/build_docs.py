@@ -11,7 +11,7 @@ import runpy
 import sys
 from pathlib import Path
 
-from flexflight.demo import main as demo_main
+from flexflight.workflows.demo import main as demo_main
 
 DOCS = Path(__file__).resolve().parents[1]
 SCRIPTS = (

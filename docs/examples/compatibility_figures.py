@@ -12,7 +12,7 @@ import numpy as np
 
 import flexflight
 from flexflight.core.atmosphere import G0
-from flexflight.identify.compatibility import compatibility_check
+from flexflight.identify.data.compatibility import compatibility_check
 from flexflight.model.flight_data import FlightData
 from flexflight.report.compatibility_plots import compatibility_plot
 from flexflight.report.plots import save_figure

@@ -15,10 +15,10 @@ from pathlib import Path
 import numpy as np
 from scipy.signal import cont2discrete
 
-from flexflight.identify.filter_error import FilterErrorResult, estimate_filter_error
-from flexflight.identify.linear_structure import LinearStructure, Parameter
-from flexflight.identify.output_error import OutputErrorResult, estimate_output_error
-from flexflight.identify.parameterized_model import LinearStructureModel, ManeuverRecord
+from flexflight.identify.structures.linear_structure import LinearStructure, Parameter
+from flexflight.identify.structures.parameterized_model import LinearStructureModel, ManeuverRecord
+from flexflight.identify.time_domain.filter_error import FilterErrorResult, estimate_filter_error
+from flexflight.identify.time_domain.output_error import OutputErrorResult, estimate_output_error
 from flexflight.report.canvas import new_figure
 from flexflight.report.plots import save_figure
 

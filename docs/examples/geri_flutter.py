@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from flexflight import catalog
-from flexflight.analysis.flutter import FlutterResult, flutter_boundary, flutter_sweep
+from flexflight.analysis.stability.flutter import FlutterResult, flutter_boundary, flutter_sweep
 from flexflight.assembly.system import build_system
 from flexflight.model.aircraft import Aircraft
 from flexflight.report.flutter_plots import save_flutter_figures, vg_figure

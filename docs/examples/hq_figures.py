@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from flexflight import catalog
-from flexflight.analysis.handling import (
+from flexflight.analysis.criteria import (
     bandwidth,
     cap,
     cstar,
@@ -22,9 +22,9 @@ from flexflight.analysis.handling import (
     short_term,
     smith_geddes,
 )
-from flexflight.analysis.handling.response import siso
-from flexflight.analysis.handling.result import CriterionResult
-from flexflight.analysis.ride import psd, ride_quality, rms_from_psd, weighting
+from flexflight.analysis.criteria.response import siso
+from flexflight.analysis.criteria.result import CriterionResult
+from flexflight.analysis.criteria.ride import psd, ride_quality, rms_from_psd, weighting
 from flexflight.assembly.options import ModeSelection
 from flexflight.assembly.system import build_system
 from flexflight.core.turbulence import dryden_psd, turbulence_parameters

@@ -17,8 +17,8 @@ from scipy import signal
 
 import flexflight
 from flexflight import TrimCondition
-from flexflight.analysis.frequency import frequency_response
-from flexflight.identify.frequency_response import estimate_frequency_response
+from flexflight.analysis.response.frequency import frequency_response
+from flexflight.identify.frequency_domain.frequency_response import estimate_frequency_response
 from flexflight.simulate.inputs import log_sweep
 
 FIGURES = Path(__file__).resolve().parents[1] / "figures"

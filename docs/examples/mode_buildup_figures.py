@@ -24,13 +24,13 @@ from scipy.signal import lfilter
 
 from flexflight import RK4, TrimCondition, build_system, catalog, simulate, trim
 from flexflight.assembly.system import System
-from flexflight.identify.aircraft_model import read_derivatives
-from flexflight.identify.mode_buildup import BuildupResult, mode_buildup
-from flexflight.identify.parameterized_model import ManeuverRecord
+from flexflight.identify.structures.aircraft_model import read_derivatives
+from flexflight.identify.structures.parameterized_model import ManeuverRecord
 from flexflight.report.buildup_plots import parameter_evolution, residual_figure
 from flexflight.report.plots import save_figure
 from flexflight.simulate.disturbances import turbulence
 from flexflight.simulate.inputs import doublet, three_two_one_one
+from flexflight.studies.seed000.mode_buildup import BuildupResult, mode_buildup
 from flexflight.trim import TrimPoint
 
 FloatArray = NDArray[np.float64]

@@ -17,11 +17,11 @@ from pathlib import Path
 import numpy as np
 from scipy.signal import lfilter
 
-from flexflight.identify.coloured_residuals import residual_correlation
-from flexflight.identify.linear_structure import LinearStructure, Parameter
-from flexflight.identify.output_error import estimate_output_error
-from flexflight.identify.parameterized_model import LinearStructureModel, ManeuverRecord
-from flexflight.identify.regression import equation_error
+from flexflight.identify.structures.linear_structure import LinearStructure, Parameter
+from flexflight.identify.structures.parameterized_model import LinearStructureModel, ManeuverRecord
+from flexflight.identify.time_domain.coloured_residuals import residual_correlation
+from flexflight.identify.time_domain.output_error import estimate_output_error
+from flexflight.identify.time_domain.regression import equation_error
 from flexflight.io.results import atomic_write
 from flexflight.report.canvas import new_figure, stacked_axes
 from flexflight.report.plots import save_figure

@@ -15,10 +15,9 @@ from pathlib import Path
 
 import numpy as np
 
-from flexflight.analysis.bdc_detector import detect_coupling
-from flexflight.analysis.biodynamics import FeedthroughModel, elastic_poles, screen_coupling
-from flexflight.analysis.pilot import AttitudeLoop, crossover_frequency, open_loop
-from flexflight.analysis.tracking_task import compare, pilot_for
+from flexflight.analysis.pilot.biodynamics import FeedthroughModel, elastic_poles, screen_coupling
+from flexflight.analysis.pilot.coupling_detector import detect_coupling
+from flexflight.analysis.pilot.models import AttitudeLoop, crossover_frequency, open_loop
 from flexflight.assembly.options import ModeSelection
 from flexflight.assembly.system import build_system
 from flexflight.linearize import linearize
@@ -31,6 +30,7 @@ from flexflight.report.pilot_plots import (
     tracking_histories,
 )
 from flexflight.report.plots import save_figure
+from flexflight.studies.seed000.tracking_task import compare, pilot_for
 from flexflight.trim import TrimCondition, trim
 
 ROOT = Path(__file__).parents[2]

@@ -14,16 +14,16 @@ import control
 import numpy as np
 
 from flexflight import catalog
-from flexflight.analysis.frequency import factorize, frequency_response
-from flexflight.analysis.modes import modes
-from flexflight.analysis.reduction import (
+from flexflight.analysis.response.frequency import factorize, frequency_response
+from flexflight.analysis.response.reduction import (
     compare,
     derivative_table,
     residualize,
     step_response,
     truncate,
 )
-from flexflight.analysis.root_locus import root_locus
+from flexflight.analysis.stability.modes import modes
+from flexflight.analysis.stability.root_locus import root_locus
 from flexflight.assembly.options import ModeSelection
 from flexflight.assembly.system import build_system
 from flexflight.linearize import LinearModel, linearize

@@ -40,10 +40,9 @@ from numpy.typing import NDArray
 from scipy.optimize import linear_sum_assignment
 
 from flexflight import catalog
-from flexflight.analysis.alignment import Alignment, align
-from flexflight.analysis.cases import CaseResponse, case_responses, extended_flexible, mode_cases
-from flexflight.analysis.frequency import frequency_response
-from flexflight.analysis.ride import psd
+from flexflight.analysis.criteria.ride import psd
+from flexflight.analysis.response.alignment import Alignment, align
+from flexflight.analysis.response.frequency import frequency_response
 from flexflight.assembly.options import ModeSelection
 from flexflight.assembly.system import build_system
 from flexflight.core.turbulence import dryden_psd, turbulence_parameters
@@ -56,6 +55,12 @@ from flexflight.report.plots import save_figure
 from flexflight.simulate import RK4, simulate
 from flexflight.simulate.disturbances import turbulence
 from flexflight.simulate.inputs import doublet, step
+from flexflight.studies.seed000.mode_cases import (
+    CaseResponse,
+    case_responses,
+    extended_flexible,
+    mode_cases,
+)
 from flexflight.trim import TrimCondition, trim
 
 FloatArray = NDArray[np.float64]
@@ -188,7 +193,7 @@ def alignment_section(aircraft: dict[str, Aircraft], lines: list[str]) -> Alignm
     lines += [
         "## Modal alignment: the Table 1 analogue (seed 000 section II.B)",
         "",
-        "`flexflight.analysis.alignment.align(reference, others, threshold=0.8)` on the",
+        "`flexflight.analysis.response.alignment.align(reference, others, threshold=0.8)` on the",
         "mode shapes at the seven stations (all six components, unweighted). Each",
         "cell is the original (frequency-ordered) mode number of that mass case, its",
         "in-vacuo frequency and its MAC with the reference mode of the same row; a",

@@ -16,11 +16,14 @@ from pathlib import Path
 
 import numpy as np
 
-from flexflight.identify.frequency_response import estimate_frequency_response
-from flexflight.identify.linear_structure import LinearStructure, Parameter
-from flexflight.identify.parameterized_model import LinearStructureModel, ManeuverRecord
-from flexflight.identify.state_space_fit import StructureReduction, reduce_structure
-from flexflight.identify.verification import Verification, verify
+from flexflight.identify.frequency_domain.frequency_response import estimate_frequency_response
+from flexflight.identify.frequency_domain.state_space_fit import (
+    StructureReduction,
+    reduce_structure,
+)
+from flexflight.identify.structures.linear_structure import LinearStructure, Parameter
+from flexflight.identify.structures.parameterized_model import LinearStructureModel, ManeuverRecord
+from flexflight.identify.time_domain.verification import Verification, verify
 from flexflight.report.identification_plots import (
     cramer_rao_chart,
     frequency_response_fit,

@@ -10,26 +10,26 @@ from pathlib import Path
 
 import numpy as np
 
-from flexflight.identify.frequency_response import estimate_frequency_response
-from flexflight.identify.simulated_campaign import (
-    concatenated,
-    exact_response,
-    fitted_mode,
-    fly_campaign,
-    window_study,
-)
-from flexflight.identify.transfer_function import fit_transfer_function
-from flexflight.identify.wide_body_lateral import (
-    seed002_campaign,
-    seed002_maneuvers,
-    wide_body_lateral,
-)
+from flexflight.identify.frequency_domain.frequency_response import estimate_frequency_response
+from flexflight.identify.frequency_domain.transfer_function import fit_transfer_function
 from flexflight.report.canvas import stacked_axes
 from flexflight.report.plots import save_figure
 from flexflight.report.window_study_plots import (
     SEED002_TABLE3,
     response_versus_truth,
     window_study_figure,
+)
+from flexflight.studies.seed002.campaign import (
+    concatenated,
+    exact_response,
+    fitted_mode,
+    fly_campaign,
+    window_study,
+)
+from flexflight.studies.seed002.lateral_model import (
+    seed002_campaign,
+    seed002_maneuvers,
+    wide_body_lateral,
 )
 
 FIGURES = Path(__file__).resolve().parents[1] / "figures"

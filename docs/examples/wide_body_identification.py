@@ -2,7 +2,7 @@
 
 The simulated campaign (seed 002's test matrix without the manual wheel sweeps, light
 turbulence, sensor noise, campaign seed 1) is identified with
-:func:`~flexflight.identify.wide_body_identification.identify_wide_body` (two passes) and
+:func:`~flexflight.studies.seed002.identification.identify_wide_body` (two passes) and
 drawn as seed 002 draws its results: the frequency-response fits for the aileron and rudder
 columns (Figs 8–9), the Cramér–Rao/insensitivity chart, the time-domain verification on a
 wheel and a pedal doublet (Figs 10–11) and on the automated wheel and rudder sweeps
@@ -19,19 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from flexflight.analysis.root_locus import root_locus
-from flexflight.identify.simulated_campaign import fly_campaign
-from flexflight.identify.wide_body_identification import (
-    SURFACES,
-    WideBodyIdentification,
-    identify_wide_body,
-    modal_table,
-)
-from flexflight.identify.wide_body_lateral import (
-    seed002_campaign,
-    seed002_maneuvers,
-    wide_body_lateral,
-)
+from flexflight.analysis.stability.root_locus import root_locus
 from flexflight.report.frequency_plots import root_locus_figure
 from flexflight.report.identification_plots import (
     cramer_rao_chart,
@@ -39,6 +27,18 @@ from flexflight.report.identification_plots import (
     verification_figure,
 )
 from flexflight.report.plots import save_figure
+from flexflight.studies.seed002.campaign import fly_campaign
+from flexflight.studies.seed002.identification import (
+    SURFACES,
+    WideBodyIdentification,
+    identify_wide_body,
+    modal_table,
+)
+from flexflight.studies.seed002.lateral_model import (
+    seed002_campaign,
+    seed002_maneuvers,
+    wide_body_lateral,
+)
 
 FIGURES = Path(__file__).resolve().parents[1] / "figures"
 FLOWN = [m.name for m in seed002_maneuvers() if not m.name.startswith("manual_wheel_sweep")]

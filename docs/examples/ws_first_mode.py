@@ -18,7 +18,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from flexflight import catalog
-from flexflight.analysis.modes import modes
+from flexflight.analysis.stability.modes import modes
 from flexflight.assembly.options import ModeSelection
 from flexflight.assembly.system import build_system
 from flexflight.linearize import LinearModel, linearize

@@ -58,7 +58,7 @@ provenance:
       6.0 lbf; thrust position and the 1/12 ft arm from CX_Li[4] and Cm_Li[4] of the package.', 'gust:
       CX_gust, CZ_gust, Cm_gust, CQ_Li_gust equal the alpha derivatives divided by V, i.e. the gust acts
       through alpha; no alpha_gust terms are written.', 'stations: iru uses FEM point 18888 (23.75 in
-      aft of the nose, 0.02 in aft of the c.g.).', 'elastic modes reordered by flexflight.analysis.alignment.reorder:
+      aft of the nose, 0.02 in aft of the c.g.).', 'elastic modes reordered by flexflight.analysis.response.alignment.reorder:
       b1 = mode3, b2 = -mode1, b3 = mode6, b4 = -mode2, b5 = mode5, b6 = mode4']
 units: {length: m, mass: kg, force: N, angle: rad, time: s}
 reference: {area: 1.085000069440001, span: 3.0479999999999996, chord: 0.3937300125993599}

@@ -10,35 +10,33 @@ The main verbs, re-exported from their layers::
     md = flexflight.modes(lin)
     th = flexflight.simulate(sys, tp, 10.0, {"midboard": lambda t: 0.01 * (t > 1)})
 
-No submodule imports this facade.
+Names are imported on first use (:mod:`flexflight._lazy`); no submodule imports this facade.
 """
 
-from flexflight import catalog
-from flexflight.analysis import modes
-from flexflight.assembly.options import ModeSelection, ModeTreatment
-from flexflight.assembly.system import OperatingPoint, System, build_system
-from flexflight.io.aircraft_file import load_aircraft, save_aircraft
-from flexflight.linearize import LinearModel, linearize
-from flexflight.simulate import RK4, Adaptive, TimeHistory, simulate
-from flexflight.trim import TrimCondition, TrimPoint, trim
+from typing import TYPE_CHECKING
 
-__all__ = [
-    "RK4",
-    "Adaptive",
-    "LinearModel",
-    "ModeSelection",
-    "ModeTreatment",
-    "OperatingPoint",
-    "System",
-    "TimeHistory",
-    "TrimCondition",
-    "TrimPoint",
-    "build_system",
-    "catalog",
-    "linearize",
-    "load_aircraft",
-    "modes",
-    "save_aircraft",
-    "simulate",
-    "trim",
-]
+from flexflight import _moved
+from flexflight._lazy import attach
+
+if TYPE_CHECKING:
+    from flexflight import catalog as catalog
+    from flexflight.analysis.stability.modes import modes as modes
+    from flexflight.assembly.options import ModeSelection as ModeSelection
+    from flexflight.assembly.options import ModeTreatment as ModeTreatment
+    from flexflight.assembly.system import OperatingPoint as OperatingPoint
+    from flexflight.assembly.system import System as System
+    from flexflight.assembly.system import build_system as build_system
+    from flexflight.io.aircraft_file import load_aircraft as load_aircraft
+    from flexflight.io.aircraft_file import save_aircraft as save_aircraft
+    from flexflight.linearize import LinearModel as LinearModel
+    from flexflight.linearize import linearize as linearize
+    from flexflight.simulate import RK4 as RK4
+    from flexflight.simulate import Adaptive as Adaptive
+    from flexflight.simulate import TimeHistory as TimeHistory
+    from flexflight.simulate import simulate as simulate
+    from flexflight.trim import TrimCondition as TrimCondition
+    from flexflight.trim import TrimPoint as TrimPoint
+    from flexflight.trim import trim as trim
+
+_moved.install()
+__getattr__, __dir__, __all__ = attach(__name__, __file__)

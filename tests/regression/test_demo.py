@@ -10,8 +10,8 @@ from pathlib import Path
 
 import pytest
 
-from flexflight.demo import CASES, MODELS, main
 from flexflight.io.results import load_dataset
+from flexflight.workflows.demo import CASES, MODELS, main
 
 FIGURES = ("pitch_response", "pitch_bode", "eigenvalues", "eigenvalues_zoom")
 

@@ -20,9 +20,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from flexflight.identify.filter_error import estimate_filter_error
-from flexflight.identify.output_error import estimate_output_error
-from flexflight.identify.parameterized_model import LinearStructureModel
+from flexflight.identify.structures.parameterized_model import LinearStructureModel
+from flexflight.identify.time_domain.filter_error import estimate_filter_error
+from flexflight.identify.time_domain.output_error import estimate_output_error
 from gust_short_period import TRUTH, gust_record, gust_structure
 
 GUST = 0.06  # [rad] standard deviation of the sample-held gust angle

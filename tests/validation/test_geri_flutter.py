@@ -37,7 +37,7 @@ import pytest
 import scipy.optimize
 
 from flexflight import catalog
-from flexflight.analysis.flutter import flutter_sweep
+from flexflight.analysis.stability.flutter import flutter_sweep
 from flexflight.assembly.system import build_system
 
 KNOT = 1852.0 / 3600.0  # [m/s]

@@ -20,9 +20,9 @@ import pytest
 from scipy import stats
 from scipy.signal import lfilter
 
-from flexflight.identify.linear_structure import LinearStructure, Parameter
-from flexflight.identify.output_error import OutputErrorResult, estimate_output_error
-from flexflight.identify.parameterized_model import LinearStructureModel, ManeuverRecord
+from flexflight.identify.structures.linear_structure import LinearStructure, Parameter
+from flexflight.identify.structures.parameterized_model import LinearStructureModel, ManeuverRecord
+from flexflight.identify.time_domain.output_error import OutputErrorResult, estimate_output_error
 
 TRUTH = {"Z_a": -1.2, "Z_d": -0.15, "M_a": -4.0, "M_q": -1.5, "M_d": -6.0}
 NOISE = np.array([2e-3, 5e-3])  # [rad, rad/s]

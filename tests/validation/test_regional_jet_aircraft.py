@@ -19,7 +19,7 @@ import pytest
 import yaml
 
 from flexflight import catalog
-from flexflight.analysis.alignment import align
+from flexflight.analysis.response.alignment import align
 from flexflight.assembly.system import build_system
 from flexflight.compose.aircraft import compose_aircraft
 from flexflight.io.aircraft_file import dumps_aircraft

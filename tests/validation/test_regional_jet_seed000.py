@@ -26,15 +26,15 @@ import pytest
 import scipy.signal
 
 from flexflight import catalog
-from flexflight.analysis.alignment import Alignment, align
-from flexflight.analysis.cases import case_responses, mode_cases
-from flexflight.analysis.ride import psd
+from flexflight.analysis.criteria.ride import psd
+from flexflight.analysis.response.alignment import Alignment, align
 from flexflight.assembly.options import ModeSelection
 from flexflight.assembly.system import build_system
 from flexflight.linearize import linearize
 from flexflight.model.aircraft import Aircraft
 from flexflight.simulate.disturbances import turbulence
 from flexflight.simulate.inputs import doublet
+from flexflight.studies.seed000.mode_cases import case_responses, mode_cases
 from flexflight.trim import TrimCondition, trim
 
 MASS_CASES = ("reference", "light", "full_payload_half_fuel", "mtow_full_fuel", "aft_cg")

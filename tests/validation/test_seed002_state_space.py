@@ -4,7 +4,7 @@ Source: Theodore, Ivler, Tischler, Field, Neville & Ross, "System Identification
 Flexible Transport Aircraft", AIAA 2008-6894: §III steps 1–5, eq. 2 (window rule), eqs 5–7
 (structure), Table 4 (identified modes), Figs 10–13 (verification on doublets and automated
 sweeps). The paper prints no numbers for its aircraft, so the campaign is flown on the known
-truth of :mod:`flexflight.identify.wide_body_lateral` (light turbulence, sensor noise) and the
+truth of :mod:`flexflight.studies.seed002.lateral_model` (light turbulence, sensor noise) and the
 identified figures are compared with that truth.
 
 Flown here: seed 002's test matrix without the three manual wheel sweeps, which the
@@ -51,15 +51,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from flexflight.analysis.root_locus import root_locus
-from flexflight.identify.simulated_campaign import fly_campaign
-from flexflight.identify.wide_body_identification import (
+from flexflight.analysis.stability.root_locus import root_locus
+from flexflight.studies.seed002.campaign import fly_campaign
+from flexflight.studies.seed002.identification import (
     OUTPUTS,
     WideBodyIdentification,
     identify_wide_body,
     modal_table,
 )
-from flexflight.identify.wide_body_lateral import (
+from flexflight.studies.seed002.lateral_model import (
     seed002_campaign,
     seed002_maneuvers,
     wide_body_lateral,

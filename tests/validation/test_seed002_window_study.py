@@ -6,8 +6,8 @@ the identified Dutch-roll damping is +12.6 % at 50 s, +8.6 % at 60 s, +6.8 % at 
 80 s, +3.7 % at 90 s (the 11/(ζω) rule for that aircraft), +2.9 % at 100 s, … 0 at 140 s;
 the frequency stays within ±0.71 %.
 
-Our campaign is simulated (:mod:`flexflight.identify.simulated_campaign`) on a truth model of
-the same form (:mod:`flexflight.identify.wide_body_lateral`) whose Dutch roll is set so that
+Our campaign is simulated (:mod:`flexflight.studies.seed002.campaign`) on a truth model of
+the same form (:mod:`flexflight.studies.seed002.lateral_model`) whose Dutch roll is set so that
 11/(ζω) = 90 s, as for the paper's aircraft. The aircraft, the sweeps, turbulence and noise
 differ from the paper's, so the tests check the trend and the rule, not the printed numbers.
 """
@@ -19,7 +19,8 @@ import itertools
 import numpy as np
 import pytest
 
-from flexflight.identify.simulated_campaign import (
+from flexflight.identify.frequency_domain.transfer_function import fit_transfer_function
+from flexflight.studies.seed002.campaign import (
     WindowStudyRow,
     concatenated,
     exact_response,
@@ -27,8 +28,7 @@ from flexflight.identify.simulated_campaign import (
     fly_campaign,
     window_study,
 )
-from flexflight.identify.transfer_function import fit_transfer_function
-from flexflight.identify.wide_body_lateral import seed002_campaign, wide_body_lateral
+from flexflight.studies.seed002.lateral_model import seed002_campaign, wide_body_lateral
 
 WINDOWS = (50.0, 70.0, 90.0, 110.0, 140.0)
 FIT_RANGE = (0.4, 4.0)

@@ -25,7 +25,7 @@ import pytest
 from numpy.typing import NDArray
 
 from flexflight import catalog
-from flexflight.analysis.frequency import frequency_response
+from flexflight.analysis.response.frequency import frequency_response
 from flexflight.assembly.options import ModeSelection
 from flexflight.assembly.system import build_system
 from flexflight.linearize import LinearModel, linearize

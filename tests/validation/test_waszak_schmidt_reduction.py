@@ -26,7 +26,7 @@ import numpy as np
 import pytest
 
 from flexflight import catalog
-from flexflight.analysis.reduction import compare, residualize, truncate
+from flexflight.analysis.response.reduction import compare, residualize, truncate
 from flexflight.assembly.options import ModeSelection
 from flexflight.assembly.system import build_system
 from flexflight.linearize import LinearModel, linearize

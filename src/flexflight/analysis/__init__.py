@@ -1,54 +1,45 @@
-"""L4: analyses of linear models and time histories.
+"""L4: generic analyses of linear models and time histories.
 
-Modes with labels; flutter and divergence sweeps with eigenvalue tracking;
-frequency responses and transfer-function factors; residualization and
-truncation; root loci; modal alignment by MAC; seed 000's mode cases.
+- :mod:`~flexflight.analysis.stability`: labelled modes, eigenvalue tracking, flutter and
+  divergence sweeps, root loci;
+- :mod:`~flexflight.analysis.response`: frequency responses and factors, residualization and
+  truncation, modal alignment by MAC;
+- :mod:`~flexflight.analysis.criteria`: handling, PIO and ride criteria with level boundaries,
+  rating scales;
+- :mod:`~flexflight.analysis.pilot`: pilot models, biodynamic feedthrough, the coupling detector.
+
+The most used names are re-exported here and imported on first use.
 """
 
-from flexflight.analysis.alignment import Alignment, align, mac_matrix, reorder
-from flexflight.analysis.cases import case_responses, extended_flexible, mode_cases
-from flexflight.analysis.flutter import (
-    FlutterBoundary,
-    FlutterResult,
-    Onset,
-    altitude_sweep,
-    flutter_boundary,
-    flutter_sweep,
-    mass_case_sweep,
-)
-from flexflight.analysis.frequency import FrequencyResponse, factorize, frequency_response
-from flexflight.analysis.modes import ModalResult, Mode, modes
-from flexflight.analysis.reduction import compare, derivative_table, residualize, truncate
-from flexflight.analysis.root_locus import RootLocus, root_locus
-from flexflight.analysis.tracking import TrackedSweep, track
+from typing import TYPE_CHECKING
 
-__all__ = [
-    "Alignment",
-    "FlutterBoundary",
-    "FlutterResult",
-    "FrequencyResponse",
-    "ModalResult",
-    "Mode",
-    "Onset",
-    "RootLocus",
-    "TrackedSweep",
-    "align",
-    "altitude_sweep",
-    "case_responses",
-    "compare",
-    "derivative_table",
-    "extended_flexible",
-    "factorize",
-    "flutter_boundary",
-    "flutter_sweep",
-    "frequency_response",
-    "mac_matrix",
-    "mass_case_sweep",
-    "mode_cases",
-    "modes",
-    "reorder",
-    "residualize",
-    "root_locus",
-    "track",
-    "truncate",
-]
+from flexflight._lazy import attach
+
+if TYPE_CHECKING:
+    from flexflight.analysis.response.alignment import Alignment as Alignment
+    from flexflight.analysis.response.alignment import align as align
+    from flexflight.analysis.response.alignment import mac_matrix as mac_matrix
+    from flexflight.analysis.response.alignment import reorder as reorder
+    from flexflight.analysis.response.frequency import FrequencyResponse as FrequencyResponse
+    from flexflight.analysis.response.frequency import factorize as factorize
+    from flexflight.analysis.response.frequency import frequency_response as frequency_response
+    from flexflight.analysis.response.reduction import compare as compare
+    from flexflight.analysis.response.reduction import derivative_table as derivative_table
+    from flexflight.analysis.response.reduction import residualize as residualize
+    from flexflight.analysis.response.reduction import truncate as truncate
+    from flexflight.analysis.stability.eigen_tracking import TrackedSweep as TrackedSweep
+    from flexflight.analysis.stability.eigen_tracking import track as track
+    from flexflight.analysis.stability.flutter import FlutterBoundary as FlutterBoundary
+    from flexflight.analysis.stability.flutter import FlutterResult as FlutterResult
+    from flexflight.analysis.stability.flutter import Onset as Onset
+    from flexflight.analysis.stability.flutter import altitude_sweep as altitude_sweep
+    from flexflight.analysis.stability.flutter import flutter_boundary as flutter_boundary
+    from flexflight.analysis.stability.flutter import flutter_sweep as flutter_sweep
+    from flexflight.analysis.stability.flutter import mass_case_sweep as mass_case_sweep
+    from flexflight.analysis.stability.modes import ModalResult as ModalResult
+    from flexflight.analysis.stability.modes import Mode as Mode
+    from flexflight.analysis.stability.modes import modes as modes
+    from flexflight.analysis.stability.root_locus import RootLocus as RootLocus
+    from flexflight.analysis.stability.root_locus import root_locus as root_locus
+
+__getattr__, __dir__, __all__ = attach(__name__, __file__)

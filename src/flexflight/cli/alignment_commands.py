@@ -9,14 +9,7 @@ import numpy as np
 import typer
 from rich.table import Table
 
-from flexflight.analysis.alignment import Alignment, align
-from flexflight.analysis.cases import (
-    CaseResponse,
-    ModeCase,
-    case_responses,
-    extended_flexible,
-    mode_cases,
-)
+from flexflight.analysis.response.alignment import Alignment, align
 from flexflight.assembly.options import ModeTreatment
 from flexflight.assembly.system import build_system
 from flexflight.cli.common import (
@@ -36,6 +29,13 @@ from flexflight.errors import FlexflightError
 from flexflight.io.aircraft_file import save_aircraft
 from flexflight.model.aircraft import Aircraft
 from flexflight.simulate.inputs import doublet, step
+from flexflight.studies.seed000.mode_cases import (
+    CaseResponse,
+    ModeCase,
+    case_responses,
+    extended_flexible,
+    mode_cases,
+)
 from flexflight.trim import default_controls
 
 Threshold = Annotated[float, typer.Option(help="MAC at or above which two modes are the same")]

@@ -38,9 +38,9 @@ from flexflight.cli.log_options import (
     units,
 )
 from flexflight.errors import FlexflightError
-from flexflight.identify.mode_buildup import BuildupResult, mode_buildup
-from flexflight.identify.parameterized_model import ManeuverRecord
+from flexflight.identify.structures.parameterized_model import ManeuverRecord
 from flexflight.report.html import Section, Table, write_report
+from flexflight.studies.seed000.mode_buildup import BuildupResult, mode_buildup
 
 progress_console = Console(stderr=True)
 

@@ -14,9 +14,9 @@ import typer
 
 from flexflight.cli.common import Json, app, console, emit
 from flexflight.cli.log_options import names
-from flexflight.identify.simulated_campaign import fly_campaign
-from flexflight.identify.wide_body_lateral import seed002_campaign, wide_body_lateral
 from flexflight.io.flight_logs import write_netcdf
+from flexflight.studies.seed002.campaign import fly_campaign
+from flexflight.studies.seed002.lateral_model import seed002_campaign, wide_body_lateral
 
 Campaign = Literal["seed002"]
 

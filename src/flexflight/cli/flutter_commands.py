@@ -11,7 +11,7 @@ from rich.progress import Progress
 from rich.table import Table
 
 from flexflight import catalog
-from flexflight.analysis.flutter import FlutterResult, flutter_sweep
+from flexflight.analysis.stability.flutter import FlutterResult, flutter_sweep
 from flexflight.cli.common import (
     AircraftArg,
     Altitude,

@@ -18,18 +18,21 @@ import numpy as np
 import scipy.signal
 import typer
 
-from flexflight.analysis import handling
-from flexflight.analysis.bdc_detector import detect_coupling
-from flexflight.analysis.biodynamics import (
+from flexflight.analysis import criteria as handling
+from flexflight.analysis.criteria.result import CriterionResult
+from flexflight.analysis.criteria.ride import ride_quality
+from flexflight.analysis.pilot.biodynamics import (
     G0,
     FeedthroughModel,
     elastic_poles,
     screen_coupling,
 )
-from flexflight.analysis.handling.result import CriterionResult
-from flexflight.analysis.pilot import UNCONFIRMED_PARAMETERS, AttitudeLoop, close_attitude_loops
-from flexflight.analysis.ride import ride_quality
-from flexflight.analysis.tracking_task import compare, pilot_for
+from flexflight.analysis.pilot.coupling_detector import detect_coupling
+from flexflight.analysis.pilot.models import (
+    UNCONFIRMED_PARAMETERS,
+    AttitudeLoop,
+    close_attitude_loops,
+)
 from flexflight.assembly.options import ModeSelection
 from flexflight.assembly.system import build_system
 from flexflight.cli.common import (
@@ -48,6 +51,7 @@ from flexflight.linearize.linear_model import LinearModel
 from flexflight.report import hq_plots, pilot_plots
 from flexflight.report.html import Section, Table, write_report
 from flexflight.simulate import disturbances
+from flexflight.studies.seed000.tracking_task import compare, pilot_for
 from flexflight.trim import TrimCondition, trim
 
 VARIANTS: dict[str, ModeSelection] = {

@@ -30,18 +30,18 @@ from flexflight.cli.log_options import (
     units,
 )
 from flexflight.errors import FlexflightError
-from flexflight.identify.compatibility import compatibility_check
-from flexflight.identify.frequency_response import (
+from flexflight.identify.data.compatibility import compatibility_check
+from flexflight.identify.frequency_domain.frequency_response import (
     EstimatedFrequencyResponse,
     estimate_frequency_response_from_data,
 )
-from flexflight.identify.linear_structure import LinearStructure
-from flexflight.identify.model_structure_file import load_model_structure
-from flexflight.identify.output_error import estimate_output_error
-from flexflight.identify.parameterized_model import LinearStructureModel, ManeuverRecord
-from flexflight.identify.state_space_fit import fit_state_space
-from flexflight.identify.transfer_function import fit_transfer_function
-from flexflight.identify.verification import verify
+from flexflight.identify.frequency_domain.state_space_fit import fit_state_space
+from flexflight.identify.frequency_domain.transfer_function import fit_transfer_function
+from flexflight.identify.structures.linear_structure import LinearStructure
+from flexflight.identify.structures.model_structure_file import load_model_structure
+from flexflight.identify.structures.parameterized_model import LinearStructureModel, ManeuverRecord
+from flexflight.identify.time_domain.output_error import estimate_output_error
+from flexflight.identify.time_domain.verification import verify
 from flexflight.model.flight_data import FlightData
 from flexflight.report.html import Section, Table, write_report
 

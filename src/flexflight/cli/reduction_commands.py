@@ -9,8 +9,8 @@ import numpy as np
 import typer
 from rich.table import Table
 
-from flexflight.analysis.frequency import factorize, frequency_response
-from flexflight.analysis.reduction import (
+from flexflight.analysis.response.frequency import factorize, frequency_response
+from flexflight.analysis.response.reduction import (
     compare,
     derivative_table,
     residualize,

@@ -7,9 +7,14 @@ from collections.abc import Callable
 
 import numpy as np
 
-from flexflight.analysis.flutter import flutter_sweep
-from flexflight.analysis.modes import ModalResult, modes
-from flexflight.analysis.reduction import derivative_table, residualize, step_response, truncate
+from flexflight.analysis.response.reduction import (
+    derivative_table,
+    residualize,
+    step_response,
+    truncate,
+)
+from flexflight.analysis.stability.flutter import flutter_sweep
+from flexflight.analysis.stability.modes import ModalResult, modes
 from flexflight.assembly.options import ModeSelection
 from flexflight.assembly.system import System, build_system
 from flexflight.linearize import LinearModel, linearize

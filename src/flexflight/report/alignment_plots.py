@@ -19,11 +19,11 @@ from matplotlib.figure import Figure
 from matplotlib.image import AxesImage
 from numpy.typing import ArrayLike
 
-from flexflight.analysis.alignment import Alignment
-from flexflight.analysis.cases import CaseResponse
+from flexflight.analysis.response.alignment import Alignment
 from flexflight.errors import ModelError
 from flexflight.report.canvas import new_figure
 from flexflight.simulate import TimeHistory
+from flexflight.studies.seed000.mode_cases import CaseResponse
 
 
 def _unit(signal: str, history: TimeHistory) -> str:
@@ -91,7 +91,7 @@ def mac_comparison(alignment: Alignment, other: int = 1, *, title: str) -> Figur
     Parameters
     ----------
     alignment
-        The result of :func:`flexflight.analysis.alignment.align`.
+        The result of :func:`flexflight.analysis.response.alignment.align`.
     other
         Which case (1 = the first other case; 0 is the reference).
     title
@@ -155,7 +155,7 @@ def case_overlay(
     Parameters
     ----------
     responses
-        From :func:`flexflight.analysis.cases.case_responses`.
+        From :func:`flexflight.studies.seed000.mode_cases.case_responses`.
     signals
         Output names to draw (e.g. ``["nz_acc_cb_fwd"]``).
     title

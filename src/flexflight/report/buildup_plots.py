@@ -1,9 +1,9 @@
 """Figures of seed 000's mode build-up: parameter evolution (its Fig. 5) and residuals.
 
-The result comes from :func:`flexflight.identify.mode_buildup.mode_buildup`; these functions
+The result comes from :func:`flexflight.studies.seed000.mode_buildup.mode_buildup`; these functions
 only draw it on new Agg figures (no pyplot state). Save them with
 :func:`flexflight.report.plots.save_figure`. Derivatives are in the aircraft file's
-normalization (:mod:`flexflight.identify.aircraft_model`); residual spectra are one-sided
+normalization (:mod:`flexflight.identify.structures.aircraft_model`); residual spectra are one-sided
 periodograms in dB re 1 unit²·s/rad over angular frequency [rad/s].
 """
 
@@ -15,9 +15,9 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from flexflight.errors import IdentificationError
-from flexflight.identify.input_design import predicted_spectrum
-from flexflight.identify.mode_buildup import BuildupResult, BuildupStep
+from flexflight.identify.data.input_design import predicted_spectrum
 from flexflight.report.canvas import new_figure, stacked_axes
+from flexflight.studies.seed000.mode_buildup import BuildupResult, BuildupStep
 
 BOUND_MULTIPLE = 2.0
 """Error bars are ± this many Cramér–Rao bounds."""
@@ -121,7 +121,7 @@ def residual_figure(
     -------
     matplotlib.figure.Figure
         Left: measured − simulated time histories; right: their periodograms
-        (:func:`~flexflight.identify.input_design.predicted_spectrum`) [dB re 1 unit²·s/rad],
+        (:func:`~flexflight.identify.data.input_design.predicted_spectrum`) [dB re 1 unit²·s/rad],
         where elastic content the model misses shows as peaks at the mode frequencies.
     """
     chosen = _chosen_steps(result, steps)

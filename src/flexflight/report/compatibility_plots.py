@@ -1,6 +1,7 @@
 """Figure of a data compatibility check: measured against reconstructed channels.
 
-One axis per matched output of a :class:`~flexflight.identify.compatibility.CompatibilityResult`
+One axis per matched output of a
+:class:`~flexflight.identify.data.compatibility.CompatibilityResult`
 (speed [m/s], angles in deg, h [m]), the measured channel in grey and the flight-path
 reconstruction with the estimated biases and scale factors on top; the axis title gives the
 residual RMS before and after the fit. Drawn on an Agg canvas without pyplot; save with
@@ -12,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
-from flexflight.identify.compatibility import AIR_DATA, CompatibilityResult
+from flexflight.identify.data.compatibility import AIR_DATA, CompatibilityResult
 from flexflight.report.canvas import stacked_axes
 
 _ANGLES = ("alpha", "beta", "phi", "theta", "psi")
@@ -24,7 +25,7 @@ def compatibility_plot(result: CompatibilityResult) -> Figure:
     Parameters
     ----------
     result
-        Outcome of :func:`flexflight.identify.compatibility.compatibility_check`.
+        Outcome of :func:`flexflight.identify.data.compatibility.compatibility_check`.
 
     Returns
     -------

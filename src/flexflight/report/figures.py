@@ -8,7 +8,7 @@ import numpy as np
 import xarray as xr
 from matplotlib.figure import Figure
 
-from flexflight.analysis.modes import ModalResult
+from flexflight.analysis.stability.modes import ModalResult
 from flexflight.report.canvas import new_figure
 
 
@@ -38,7 +38,7 @@ def mode_shapes(
 
     States whose normalized magnitude stays below ``threshold`` in every
     shown mode are left out; velocities are per reference speed (see
-    :attr:`flexflight.analysis.modes.Mode.shape`).
+    :attr:`flexflight.analysis.stability.modes.Mode.shape`).
     """
     chosen = [result.by_label(label) for label in labels]
     names = [n for n in chosen[0].shape if max(abs(mode.shape[n]) for mode in chosen) >= threshold]

@@ -1,6 +1,6 @@
 """Figures of a flutter sweep: V-g, V-f and the root locus of the sweep.
 
-All take a :class:`~flexflight.analysis.flutter.FlutterResult` and return a
+All take a :class:`~flexflight.analysis.stability.flutter.FlutterResult` and return a
 new :class:`matplotlib.figure.Figure` on an Agg canvas (no pyplot state), as
 :mod:`flexflight.report.plots` does; :func:`save_flutter_figures` writes all
 three with :func:`flexflight.report.plots.save_figure` (PNG and SVG,
@@ -25,8 +25,8 @@ from matplotlib.collections import LineCollection
 from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 
-from flexflight.analysis.flutter import ELASTIC_PREFIXES, FlutterResult
-from flexflight.analysis.tracking import REAL
+from flexflight.analysis.stability.eigen_tracking import REAL
+from flexflight.analysis.stability.flutter import ELASTIC_PREFIXES, FlutterResult
 from flexflight.report.canvas import stacked_axes
 from flexflight.report.plots import save_figure
 

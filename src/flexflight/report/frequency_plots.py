@@ -13,9 +13,9 @@ import numpy as np
 from matplotlib.figure import Figure
 from numpy.typing import ArrayLike
 
-from flexflight.analysis.frequency import frequency_response
-from flexflight.analysis.reduction import StepResponse
-from flexflight.analysis.root_locus import RootLocus
+from flexflight.analysis.response.frequency import frequency_response
+from flexflight.analysis.response.reduction import StepResponse
+from flexflight.analysis.stability.root_locus import RootLocus
 from flexflight.errors import ModelError
 from flexflight.linearize import LinearModel
 from flexflight.report.canvas import new_figure

@@ -1,7 +1,7 @@
 """Handling- and ride-quality charts with their level boundaries.
 
 Every chart whose boundaries are not confirmed against the primary document
-says so in a box on the chart (:data:`~flexflight.analysis.handling.result.UNCONFIRMED`).
+says so in a box on the chart (:data:`~flexflight.analysis.criteria.result.UNCONFIRMED`).
 Each function takes one or more results of the same criterion (one point or
 curve per result, e.g. rigid, quasi-static and flexible models) and returns
 a Matplotlib figure on its own canvas.
@@ -15,8 +15,8 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
-from flexflight.analysis.handling.result import UNCONFIRMED, CriterionResult
-from flexflight.analysis.ride import weighting
+from flexflight.analysis.criteria.result import UNCONFIRMED, CriterionResult
+from flexflight.analysis.criteria.ride import weighting
 from flexflight.report.canvas import new_figure
 
 #: result name -> (x quantity, y quantity, x label, y label, log x)
@@ -85,7 +85,7 @@ def cap_chart(
     Parameters
     ----------
     results
-        CAP results (:func:`~flexflight.analysis.handling.cap.cap`); the
+        CAP results (:func:`~flexflight.analysis.criteria.cap.cap`); the
         boundaries of the first are drawn.
     labels
         One legend label per result.
@@ -164,7 +164,7 @@ def cstar_chart(
     Parameters
     ----------
     results
-        C* results (:func:`~flexflight.analysis.handling.cstar.cstar`).
+        C* results (:func:`~flexflight.analysis.criteria.cstar.cstar`).
     labels
         One legend label per result.
     """

@@ -17,10 +17,13 @@ from matplotlib.figure import Figure
 from numpy.typing import NDArray
 
 from flexflight.errors import ModelError
-from flexflight.identify.frequency_response import EstimatedFrequencyResponse
-from flexflight.identify.state_space_fit import COHERENCE_THRESHOLD, StateSpaceFit
-from flexflight.identify.transfer_function import CRAMER_RAO_LIMIT, INSENSITIVITY_LIMIT
-from flexflight.identify.verification import Verification
+from flexflight.identify.frequency_domain.frequency_response import EstimatedFrequencyResponse
+from flexflight.identify.frequency_domain.state_space_fit import COHERENCE_THRESHOLD, StateSpaceFit
+from flexflight.identify.frequency_domain.transfer_function import (
+    CRAMER_RAO_LIMIT,
+    INSENSITIVITY_LIMIT,
+)
+from flexflight.identify.time_domain.verification import Verification
 from flexflight.report.canvas import new_figure, stacked_axes
 
 FloatArray = NDArray[np.float64]
@@ -183,7 +186,7 @@ def verification_figure(
     Parameters
     ----------
     verification
-        The result of :func:`flexflight.identify.verification.verify`.
+        The result of :func:`flexflight.identify.time_domain.verification.verify`.
     title
         Figure title.
     record

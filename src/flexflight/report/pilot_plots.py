@@ -12,10 +12,10 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 from matplotlib.figure import Figure
 
-from flexflight.analysis.bdc_detector import DetectorResult
-from flexflight.analysis.biodynamics import CouplingLocus
-from flexflight.analysis.tracking_task import ELASTIC_BAND, TrackingRun
+from flexflight.analysis.pilot.biodynamics import CouplingLocus
+from flexflight.analysis.pilot.coupling_detector import DetectorResult
 from flexflight.report.canvas import new_figure
+from flexflight.studies.seed000.tracking_task import ELASTIC_BAND, TrackingRun
 
 _AXES = {"ax_seat": "x", "ay_seat": "y", "az_seat": "z"}
 

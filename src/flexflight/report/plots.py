@@ -93,7 +93,7 @@ def bode(
 ) -> Figure:
     """Bode diagram of one input-output pair for several models.
 
-    The responses come from :func:`flexflight.analysis.frequency.frequency_response`;
+    The responses come from :func:`flexflight.analysis.response.frequency.frequency_response`;
     this is :func:`flexflight.report.frequency_plots.bode_overlay` with one output.
 
     Parameters

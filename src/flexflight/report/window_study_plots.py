@@ -15,9 +15,9 @@ import numpy as np
 from matplotlib.figure import Figure
 from numpy.typing import NDArray
 
-from flexflight.identify.frequency_response import EstimatedFrequencyResponse
-from flexflight.identify.simulated_campaign import WindowStudyRow
+from flexflight.identify.frequency_domain.frequency_response import EstimatedFrequencyResponse
 from flexflight.report.canvas import new_figure, stacked_axes
+from flexflight.studies.seed002.campaign import WindowStudyRow
 
 FloatArray = NDArray[np.float64]
 
@@ -48,7 +48,7 @@ def window_study_figure(
     Parameters
     ----------
     rows
-        Result of :func:`flexflight.identify.simulated_campaign.window_study`.
+        Result of :func:`flexflight.studies.seed002.campaign.window_study`.
     window_rule
         ``11/(ζω)`` [s] of the mode, drawn as a vertical line.
     title
@@ -113,7 +113,7 @@ def response_versus_truth(
     estimate
         Responses estimated from the campaign.
     truth
-        Exact responses (:func:`flexflight.identify.simulated_campaign.exact_response`).
+        Exact responses (:func:`flexflight.studies.seed002.campaign.exact_response`).
     pairs
         (output, input) pairs present in both.
     title

@@ -7,7 +7,7 @@ import pytest
 from typer.testing import CliRunner
 
 from flexflight.cli.main import app
-from flexflight.identify.frequency_response import WindowLengthWarning
+from flexflight.identify.frequency_domain.frequency_response import WindowLengthWarning
 from flexflight.io.flight_logs import read_netcdf, write_netcdf
 from flexflight.model.flight_data import FlightData, Maneuver
 

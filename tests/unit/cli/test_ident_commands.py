@@ -73,7 +73,7 @@ def test_ident_structure_fit_output_error_and_verification(tmp_path):
     """A short-period structure file: the state-space fit and output error recover the truth
     of noisy simulated data (within 3 CR bounds, regression check of the CLI plumbing) and the
     held-out doublet verifies with TIC well inside the 0.25 guideline."""
-    from flexflight.identify.model_structure_file import loads_model_structure
+    from flexflight.identify.structures.model_structure_file import loads_model_structure
     from flexflight.simulate.inputs import doublet
 
     truth = loads_model_structure(STRUCTURE, "truth.yaml")
@@ -141,7 +141,7 @@ def test_ident_errors_name_the_option(tmp_path):
 def test_compat_recovers_a_rate_bias_from_attitudes(tmp_path):
     """Attitudes integrated from known rates; the logged q carries a 0.01 rad/s bias (closed
     form: the Euler kinematics are exact, so the estimate matches to the integration error)."""
-    from flexflight.identify.compatibility import euler_attitudes
+    from flexflight.identify.data.compatibility import euler_attitudes
 
     times = np.arange(0.0, 20.0, 0.02)
     p = 0.1 * np.sin(0.7 * times)

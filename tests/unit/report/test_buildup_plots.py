@@ -14,12 +14,12 @@ import pytest
 
 from flexflight import RK4, TrimCondition, build_system, catalog, simulate, trim
 from flexflight.errors import IdentificationError
-from flexflight.identify.aircraft_model import read_derivatives
-from flexflight.identify.mode_buildup import BuildupResult, mode_buildup
-from flexflight.identify.parameterized_model import ManeuverRecord
+from flexflight.identify.structures.aircraft_model import read_derivatives
+from flexflight.identify.structures.parameterized_model import ManeuverRecord
 from flexflight.report.buildup_plots import parameter_evolution, residual_figure
 from flexflight.report.plots import save_figure
 from flexflight.simulate.inputs import doublet
+from flexflight.studies.seed000.mode_buildup import BuildupResult, mode_buildup
 
 PARAMETERS = ("Cm:alpha", "Cm:q")
 OUTPUTS = ("q", "nz")

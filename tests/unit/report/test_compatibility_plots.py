@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from flexflight.identify.compatibility import compatibility_check, euler_attitudes
+from flexflight.identify.data.compatibility import compatibility_check, euler_attitudes
 from flexflight.model.flight_data import FlightData
 from flexflight.report.compatibility_plots import compatibility_plot
 from flexflight.report.plots import save_figure

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from flexflight.analysis.frequency import frequency_response
-from flexflight.analysis.reduction import step_response
-from flexflight.analysis.root_locus import root_locus
+from flexflight.analysis.response.frequency import frequency_response
+from flexflight.analysis.response.reduction import step_response
+from flexflight.analysis.stability.root_locus import root_locus
 from flexflight.errors import ModelError
 from flexflight.linearize import LinearModel
 from flexflight.model.signals import SignalSet

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from flexflight.analysis.handling import UNCONFIRMED, bandwidth, cap, transfer_function_model
+from flexflight.analysis.criteria import UNCONFIRMED, bandwidth, cap, transfer_function_model
 from flexflight.report.hq_plots import cap_chart, plane_chart, weighting_chart
 
 

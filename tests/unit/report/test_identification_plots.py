@@ -13,14 +13,14 @@ import numpy as np
 import pytest
 
 from flexflight.errors import ModelError
-from flexflight.identify.frequency_response import (
+from flexflight.identify.frequency_domain.frequency_response import (
     EstimatedFrequencyResponse,
     estimate_frequency_response,
 )
-from flexflight.identify.linear_structure import LinearStructure, Parameter
-from flexflight.identify.parameterized_model import LinearStructureModel, ManeuverRecord
-from flexflight.identify.state_space_fit import StateSpaceFit, fit_state_space
-from flexflight.identify.verification import verify
+from flexflight.identify.frequency_domain.state_space_fit import StateSpaceFit, fit_state_space
+from flexflight.identify.structures.linear_structure import LinearStructure, Parameter
+from flexflight.identify.structures.parameterized_model import LinearStructureModel, ManeuverRecord
+from flexflight.identify.time_domain.verification import verify
 from flexflight.report.identification_plots import (
     cramer_rao_chart,
     frequency_response_fit,

@@ -10,7 +10,7 @@ import pytest
 from matplotlib.figure import Figure
 
 from flexflight import catalog
-from flexflight.analysis.frequency import frequency_response
+from flexflight.analysis.response.frequency import frequency_response
 from flexflight.assembly.options import ModeSelection
 from flexflight.assembly.system import build_system
 from flexflight.errors import ModelError

@@ -1,0 +1,110 @@
+"""Smith–Geddes criterion (AFWAL-TR-81-3090), as in the NASA Dryden routines.
+
+On the commanded attitude response θ/δ and the pilot-station load factor
+n_zp/δ (``notes/handling-qualities.md`` §4):
+
+- S: slope of |θ/δ| [dB/octave], a straight-line fit in log ω over 1-6 rad/s;
+- criterion frequency ωc = 6 + 0.24 S [rad/s];
+- Φθ(ωc): attitude phase at ωc, principal value in (-360, 0] deg;
+- Ψ = Φnz(ωc) - 14.3 ωc [deg] (14.3 deg per rad/s: a 0.25 s lag), with the
+  Dryden code's branch rules (wrapped once below -450 deg, shifted by -360 deg
+  above 0).
+
+Levels in the (Φθ, Ψ) plane from ``data/smith_geddes.yaml``; Type III PIO
+when Φθ < -180 deg; Type I PIO when Φθ < -165 deg and Ψ < -180 deg.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from flexflight.analysis.criteria.levels import table
+from flexflight.analysis.criteria.response import bode_phase, command_sign, interpolate_log, siso
+from flexflight.analysis.criteria.result import CriterionResult, quantities
+from flexflight.linearize.linear_model import LinearModel
+
+DEFAULT_FREQUENCIES = np.geomspace(1e-3, 100.0, 2500)
+"""Grid [rad/s] (low end anchors the phase branch)."""
+FIT_BAND = (1.0, 6.0)
+"""Band of the gain-slope fit [rad/s]."""
+
+
+def _principal(phase_deg: float) -> float:
+    wrapped = float(np.degrees(np.angle(np.exp(1j * np.radians(phase_deg)))))
+    return wrapped - 360.0 if wrapped > 0.0 else wrapped
+
+
+def smith_geddes(
+    model: LinearModel,
+    input: str = "elevator",
+    theta_output: str = "theta",
+    nz_output: str = "nz_pilot",
+    *,
+    aircraft_class: str = "IV",
+    category: str = "A",
+    frequencies: ArrayLike | None = None,
+    delay: float = 0.0,
+    sign: float | None = None,
+) -> CriterionResult:
+    """Smith–Geddes criterion frequency, attitude phase and Ψ, with the level and PIO type.
+
+    Parameters
+    ----------
+    model
+        Linear model.
+    input
+        Pitch control input.
+    theta_output
+        Attitude output [rad].
+    nz_output
+        Pilot-station normal load factor [g], positive up.
+    aircraft_class, category
+        MIL-F-8785C class and category.
+    frequencies
+        Grid [rad/s] (:data:`DEFAULT_FREQUENCIES`).
+    delay
+        Pure delay added [s].
+    sign
+        Command sign (default from the attitude output).
+
+    Returns
+    -------
+    CriterionResult
+        ``slope`` [dB/octave], ``omega_c`` [rad/s], ``phi_theta`` [deg],
+        ``psi`` [deg]; rating from the boundary polygons; PIO type in the notes.
+    """
+    omega = DEFAULT_FREQUENCIES if frequencies is None else np.asarray(frequencies, dtype=float)
+    s_cmd = command_sign(model, input, theta_output) if sign is None else sign
+    theta = siso(model, input, theta_output, omega, delay=delay, sign=s_cmd)
+    nz = siso(model, input, nz_output, omega, delay=delay, sign=s_cmd)
+    band = (omega > FIT_BAND[0]) & (omega < FIT_BAND[1])
+    per_decade = np.polyfit(np.log10(omega[band]), 20.0 * np.log10(np.abs(theta[band])), 1)[0]
+    slope = per_decade * np.log10(2.0)
+    omega_c = 6.0 + 0.24 * slope
+    phi_theta = _principal(interpolate_log(omega, bode_phase(omega, theta), omega_c))
+    psi = interpolate_log(omega, bode_phase(omega, nz), omega_c) - 14.3 * omega_c
+    if psi < -450.0:
+        psi = _principal(psi)
+    if psi > 0.0:
+        psi -= 360.0
+    limits = table("smith_geddes.yaml", aircraft_class, category)
+    notes = []
+    if phi_theta < -180.0:
+        notes.append("Type III PIO predicted (Phi_theta < -180 deg)")
+    elif phi_theta < -165.0 and psi < -180.0:
+        notes.append("Type I PIO predicted (Phi_theta < -165 deg and Psi < -180 deg)")
+    return CriterionResult(
+        name="Smith-Geddes",
+        values=quantities(
+            [
+                ("slope", slope, "dB/octave", "slope of |theta/delta| over 1-6 rad/s"),
+                ("omega_c", omega_c, "rad/s", "criterion frequency 6 + 0.24 S"),
+                ("phi_theta", phi_theta, "deg", "attitude phase at omega_c"),
+                ("psi", psi, "deg", "Phi_nz(omega_c) - 14.3 omega_c"),
+            ]
+        ),
+        rating=limits.rate_point(phi_theta, psi) if limits is not None else None,
+        boundaries=(limits,) if limits is not None else (),
+        notes=tuple(notes),
+    )

@@ -1,0 +1,140 @@
+"""Filter error: the output-error limit, the Kalman filter against a direct computation, errors.
+
+Data are simulated with a known truth (short-period α, q plus a vertical-gust input ``ag``
+entering like an angle of attack); the checks are against output error, against an
+independent Riccati recursion and ``scipy.signal.cont2discrete`` (no published values).
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from scipy.signal import cont2discrete
+
+from flexflight.errors import IdentificationError
+from flexflight.identify.structures.parameterized_model import LinearStructureModel, ManeuverRecord
+from flexflight.identify.time_domain.filter_error import estimate_filter_error, steady_state_filter
+from flexflight.identify.time_domain.output_error import estimate_output_error
+from gust_short_period import DT, gust_record, gust_structure
+
+
+def test_without_process_noise_inputs_it_is_output_error() -> None:
+    """No process-noise input: K = 0, B = R, the same iterations and optimum (to rounding)."""
+    records = [gust_record(1), gust_record(2, name="m2")]
+    oe = estimate_output_error(LinearStructureModel(gust_structure()), records)
+    fe = estimate_filter_error(gust_structure(), records, process_noise_inputs=())
+    assert fe.converged and oe.converged
+    np.testing.assert_allclose(fe.estimate, oe.estimate, rtol=0, atol=1e-6 * oe.cramer_rao.min())
+    np.testing.assert_allclose(fe.cramer_rao, oe.cramer_rao, rtol=1e-6)
+    np.testing.assert_allclose(fe.measurement_noise, oe.residual_covariance, rtol=1e-8)
+    np.testing.assert_allclose(fe.cost_history, oe.cost_history, rtol=1e-9)
+    assert fe.process_noise.shape == (0,)
+
+
+def test_without_turbulence_the_estimate_tends_to_output_error() -> None:
+    """No gust in the data: σ̂ → 0 and θ̂ near output error (regression, measured).
+
+    At σ = 0 the Fisher information of σ vanishes (ν and B depend on σ²), so the
+    Gauss–Newton approximation degenerates and the iteration stops with θ̂ up to 1.0 CR
+    bound (seed 3) or 0.18 (seed 5) from the output-error optimum; 1.5 bounds is that
+    measurement with margin, and σ̂ below 2·10⁻³ rad is a tenth of the test gust.
+    """
+    for seed in (3, 5):
+        records = [gust_record(seed)]
+        oe = estimate_output_error(LinearStructureModel(gust_structure()), records)
+        fe = estimate_filter_error(gust_structure(), records, process_noise_inputs=["ag"])
+        assert fe.converged, fe.message
+        np.testing.assert_array_less(np.abs(fe.estimate - oe.estimate), 1.5 * oe.cramer_rao)
+        assert fe.process_noise[0] < 2e-3
+
+
+def _riccati_by_recursion(phi, c, q, r, s):  # type: ignore[no-untyped-def]
+    """Time-varying Kalman predictor covariance iterated to its fixed point."""
+    p = np.eye(phi.shape[0])
+    for _ in range(5000):
+        b = c @ p @ c.T + r
+        k = (phi @ p @ c.T + s) @ np.linalg.inv(b)
+        p = phi @ p @ phi.T + q - k @ b @ k.T
+    b = c @ p @ c.T + r
+    return (phi @ p @ c.T + s) @ np.linalg.inv(b), b
+
+
+def test_steady_state_filter_matches_the_riccati_recursion() -> None:
+    """K and B with correlated process/measurement noise: DARE = recursion to 1e-9."""
+    rng = np.random.default_rng(0)
+    phi = np.array([[0.95, 0.04], [-0.15, 0.94]])
+    c = np.array([[1.0, 0.0], [0.0, 1.0], [0.3, 5.0]])
+    gw, dw = rng.normal(size=(2, 1)) * 0.1, rng.normal(size=(3, 1)) * 0.2
+    q, r, s = gw @ gw.T, np.diag([1e-2, 2e-2, 3e-2]) + dw @ dw.T, gw @ dw.T
+    filt = steady_state_filter(phi, c, q, r, s)
+    gain, innovation = _riccati_by_recursion(phi, c, q, r, s)
+    np.testing.assert_allclose(filt.gain, gain, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(filt.innovation_covariance, innovation, rtol=1e-9)
+
+
+def test_result_filter_is_the_filter_of_the_discretized_estimate() -> None:
+    """The reported K, B equal a DARE on scipy's ZOH model at θ̂, σ̂, R̂ (n_z: D_w ≠ 0)."""
+    structure = gust_structure(nz=True)
+    record = gust_record(4, gust=0.02, nz=True)
+    fe = estimate_filter_error(structure, [record], process_noise_inputs=["ag"])
+    model = structure.linear_model(fe.estimate)
+    phi, gamma, c, d, _ = cont2discrete(
+        (model.A, model.B[:, 1:], model.C, model.D[:, 1:]), DT, method="zoh"
+    )
+    gw, dw = gamma * fe.process_noise[0], d * fe.process_noise[0]
+    direct = steady_state_filter(phi, c, gw @ gw.T, fe.measurement_noise + dw @ dw.T, gw @ dw.T)
+    np.testing.assert_allclose(fe.kalman_gain["m1"], direct.gain, rtol=1e-7, atol=1e-10)
+    np.testing.assert_allclose(
+        fe.innovation_covariance["m1"], direct.innovation_covariance, rtol=1e-7
+    )
+    nu = fe.innovations["m1"]
+    np.testing.assert_allclose(fe.predicted["m1"] + nu, record.outputs)
+    summary = json.loads(json.dumps(fe.to_dict()))
+    assert set(summary["process_noise"]) == {"ag"}
+    assert fe.correlation.shape == (6, 6)
+    np.testing.assert_allclose(np.diag(fe.correlation), 1.0)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"process_noise_inputs": ["gust"]}, "must be distinct inputs"),
+        ({"process_noise_inputs": ["ag", "ag"]}, "must be distinct inputs"),
+        ({"process_noise_inputs": "ag"}, "sequence of names"),
+        ({"process_noise_inputs": ["ag"], "process_noise_start": [0.0]}, "positive values"),
+        ({"process_noise_inputs": ["ag"], "process_noise_start": [1.0, 1.0]}, "positive values"),
+        ({"process_noise_inputs": ["ag"], "method": "simplex"}, "method="),
+        ({"process_noise_inputs": ["ag"], "max_iterations": 0}, "max_iterations"),
+        ({"process_noise_inputs": ["ag"], "fitted_outputs": ["nz"]}, "fitted_outputs"),
+        ({"process_noise_inputs": ["ag"], "free_initial": ["theta"]}, "free_initial"),
+        ({"process_noise_inputs": ["ag"], "start": [1.0]}, "start ="),
+    ],
+)
+def test_bad_arguments_are_reported(kwargs: dict[str, object], match: str) -> None:
+    with pytest.raises(IdentificationError, match=match):
+        estimate_filter_error(gust_structure(), [gust_record(1)], **kwargs)  # type: ignore[arg-type]
+
+
+def test_bad_structures_and_records_are_reported() -> None:
+    with pytest.raises(IdentificationError, match="delays are not supported"):
+        estimate_filter_error(
+            gust_structure(delay=0.1), [gust_record(1)], process_noise_inputs=["ag"]
+        )
+    record = gust_record(1)
+    swapped = ManeuverRecord(
+        "m1",
+        record.times,
+        record.inputs[:, ::-1],
+        record.outputs,
+        ("ag", "de"),
+        record.output_names,
+    )
+    with pytest.raises(IdentificationError, match="in that order"):
+        estimate_filter_error(gust_structure(), [swapped], process_noise_inputs=["ag"])
+    with pytest.raises(IdentificationError, match="records is empty"):
+        estimate_filter_error(gust_structure(), [], process_noise_inputs=["ag"])
+    unstable = gust_structure().with_values({"M_a": 4.0})
+    with pytest.raises(IdentificationError, match="unstable"):
+        estimate_filter_error(unstable, [record], process_noise_inputs=["ag"])

@@ -1,0 +1,192 @@
+"""Output-error ML: convergence, multiple maneuvers, GN vs LM, errors, coloured residuals.
+
+Data are simulated with a known truth (short-period α, q with an extra unfitted n_z output);
+the checks are against that truth and against brute-force sums (no published values).
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+from flexflight.errors import ConvergenceError, IdentificationError
+from flexflight.identify.structures.linear_structure import LinearStructure, Parameter
+from flexflight.identify.structures.parameterized_model import LinearStructureModel, ManeuverRecord
+from flexflight.identify.time_domain.coloured_residuals import (
+    coloured_information,
+    residual_correlation,
+)
+from flexflight.identify.time_domain.output_error import estimate_output_error
+
+TRUTH = {"Z_a": -1.2, "Z_d": -0.15, "M_a": -4.0, "M_q": -1.5, "M_d": -6.0}
+OUTPUTS = ("alpha", "q", "nz")
+NOISE = np.array([2e-3, 5e-3, 1e-2])
+
+
+def _model() -> LinearStructureModel:
+    """α̇ = Z_α α + q + Z_δ δ, q̇ = M_α α + M_q q + M_δ δ; outputs α, q, n_z ∝ α̇ − q."""
+    return LinearStructureModel(
+        LinearStructure(
+            states=("alpha", "q"),
+            inputs=("de",),
+            outputs=OUTPUTS,
+            parameters=tuple(Parameter(k, v) for k, v in TRUTH.items()),
+            F={
+                ("alpha", "alpha"): "Z_a",
+                ("alpha", "q"): 1.0,
+                ("q", "alpha"): "M_a",
+                ("q", "q"): "M_q",
+            },
+            G={("alpha", "de"): "Z_d", ("q", "de"): "M_d"},
+            H0={("alpha", "alpha"): 1.0, ("q", "q"): 1.0, ("nz", "q"): 5.0},
+            H1={("nz", "alpha"): -5.0},
+        )
+    )
+
+
+def _record(
+    name: str,
+    seed: int,
+    x0: tuple[float, float] = (0.0, 0.0),
+    bias: tuple[float, ...] = (0.0, 0.0, 0.0),
+    delay: float = 1.0,
+) -> ManeuverRecord:
+    """A 3-2-1-1 elevator maneuver of 12 s at 25 Hz with white measurement noise."""
+    t = np.arange(0.0, 12.0, 0.04)
+    u = np.zeros_like(t)
+    edges = delay + np.cumsum([0.0, 0.9, 0.6, 0.3, 0.3])
+    for k, sign in enumerate((1, -1, 1, -1)):
+        u[(t >= edges[k]) & (t < edges[k + 1])] = 0.05 * sign
+    model = _model()
+    y = model.structure.simulate(model.start, t, u[:, None], np.array(x0))[0]
+    noise = np.random.default_rng(seed).normal(size=y.shape) * NOISE
+    return ManeuverRecord(name, t, u[:, None], y + noise + np.array(bias), ("de",), OUTPUTS)
+
+
+def _truth() -> np.ndarray:
+    return np.array(list(TRUTH.values()))
+
+
+def test_converges_from_fifty_percent_starts_to_the_same_optimum() -> None:
+    """Every parameter off by ±50 % in four sign patterns: one optimum (spread < 0.01 CR)."""
+    model, records = _model(), [_record("m1", 1)]
+    estimates = []
+    patterns = [(1.5,) * 5, (0.5,) * 5, (1.5, 0.5) * 2 + (1.5,), (0.5, 1.5) * 2 + (0.5,)]
+    for pattern in patterns:
+        result = estimate_output_error(model, records, _truth() * np.array(pattern))
+        assert result.converged, result.message
+        estimates.append(result.estimate)
+    spread = np.ptp(np.array(estimates), axis=0)
+    np.testing.assert_array_less(spread, 1e-2 * result.cramer_rao)
+    np.testing.assert_array_less(np.abs(result.estimate - _truth()), 3 * result.cramer_rao)
+
+
+def test_gauss_newton_and_levenberg_marquardt_reach_the_same_optimum() -> None:
+    model, records = _model(), [_record("m1", 2)]
+    start = _truth() * np.array([1.4, 0.6, 1.3, 0.7, 1.2])
+    lm = estimate_output_error(model, records, start, method="levenberg-marquardt")
+    gn = estimate_output_error(model, records, start, method="gauss-newton")
+    assert lm.converged and gn.converged
+    np.testing.assert_allclose(lm.estimate, gn.estimate, atol=1e-3 * float(lm.cramer_rao.min()))
+    assert lm.cost_history[-1] == pytest.approx(gn.cost_history[-1], abs=1e-6)
+    assert all(b <= a + 1e-9 for a, b in itertools.pairwise(lm.cost_history))
+
+
+def test_forward_differences_give_the_same_optimum() -> None:
+    model, records = _model(), [_record("m1", 3)]
+    central = estimate_output_error(model, records, _truth() * 1.2)
+    forward = estimate_output_error(model, records, _truth() * 1.2, sensitivity="forward")
+    np.testing.assert_array_less(
+        np.abs(forward.estimate - central.estimate), 1e-3 * central.cramer_rao
+    )
+    np.testing.assert_allclose(forward.cramer_rao, central.cramer_rao, rtol=1e-4)
+
+
+def test_multiple_maneuvers_recover_their_initial_states_and_biases() -> None:
+    """Two maneuvers with own x0 and biases; θ shared. Recovered within 3 CR bounds."""
+    x0 = {"m1": (0.02, -0.03), "m2": (-0.01, 0.04)}
+    bias = {"m1": (0.01, -0.02, 0.05), "m2": (-0.005, 0.01, -0.03)}
+    records = [
+        _record("m1", 4, x0["m1"], bias["m1"], delay=1.0),
+        _record("m2", 5, x0["m2"], bias["m2"], delay=2.0),
+    ]
+    result = estimate_output_error(
+        _model(), records, _truth() * 0.7, free_initial=("alpha", "q")
+    ).require_converged()
+    np.testing.assert_array_less(np.abs(result.estimate - _truth()), 3 * result.cramer_rao)
+    for name in ("m1", "m2"):
+        np.testing.assert_array_less(
+            np.abs(result.initial[name] - x0[name]), 3 * result.initial_cramer_rao[name]
+        )
+        np.testing.assert_array_less(
+            np.abs(result.biases[name] - bias[name]), 3 * result.bias_cramer_rao[name]
+        )
+        assert result.simulated[name].shape == (300, 3)
+    assert set(result.to_dict()["maneuvers"]) == {"m1", "m2"}
+
+
+def test_unfitted_outputs_are_simulated_and_compared() -> None:
+    """Seed 000 leaves local accelerations out of the cost; they still get residuals."""
+    record = _record("m1", 6)
+    result = estimate_output_error(_model(), [record], fitted_outputs=("alpha", "q"))
+    assert result.fitted_outputs == ("alpha", "q")
+    assert result.residual_covariance.shape == (2, 2)
+    nz = result.residuals["m1"][:, 2]
+    assert np.std(nz) == pytest.approx(NOISE[2], rel=0.2)
+    assert "| M_q |" in result.table()
+
+
+def test_not_converged_is_returned_and_require_converged_raises() -> None:
+    result = estimate_output_error(_model(), [_record("m1", 7)], _truth() * 1.5, max_iterations=1)
+    assert not result.converged and "not converged" in result.message
+    with pytest.raises(ConvergenceError, match="did not converge"):
+        result.require_converged()
+
+
+@pytest.mark.parametrize(
+    ("change", "match"),
+    [
+        ({"start": [1.0, 2.0]}, "start"),
+        ({"start": [np.nan, 0, 0, 0, 0]}, "finite"),
+        ({"fitted_outputs": ("beta",)}, "fitted_outputs"),
+        ({"free_initial": ("theta",)}, "free_initial"),
+        ({"initial": {"other": [0.0, 0.0]}}, "unknown maneuvers"),
+        ({"initial": {"m1": [0.0]}}, r"initial\['m1'\]"),
+        ({"method": "newton"}, "method"),
+    ],
+)
+def test_bad_arguments_name_the_field(change: dict[str, object], match: str) -> None:
+    kwargs: dict[str, object] = {"start": None, **change}
+    with pytest.raises(IdentificationError, match=match):
+        estimate_output_error(_model(), [_record("m1", 8)], **kwargs)  # type: ignore[arg-type]
+
+
+def test_records_that_do_not_match_the_model_are_refused() -> None:
+    good = _record("m1", 9)
+    wrong_inputs = ManeuverRecord("m2", good.times, good.inputs, good.outputs, ("da",), OUTPUTS)
+    with pytest.raises(IdentificationError, match="needs \\['de'\\]"):
+        estimate_output_error(_model(), [good, wrong_inputs])
+    short = ManeuverRecord("m3", good.times, good.inputs, good.outputs[:, :2], ("de",), ("a", "q"))
+    with pytest.raises(IdentificationError, match="lacks the fitted outputs"):
+        estimate_output_error(_model(), [short])
+    with pytest.raises(IdentificationError, match="repeat"):
+        estimate_output_error(_model(), [good, good])
+    with pytest.raises(IdentificationError, match="NaN"):
+        ManeuverRecord("m4", good.times, good.inputs, good.outputs * np.nan, ("de",), OUTPUTS)
+
+
+def test_coloured_information_equals_the_double_sum() -> None:
+    """FFT evaluation against the O(N²) double sum of Morelli & Klein (note §2.7)."""
+    rng = np.random.default_rng(0)
+    n, lags = 50, 6
+    s, v, w = rng.normal(size=(n, 2, 3)), rng.normal(size=(n, 2)), np.array([2.0, 0.5])
+    r = residual_correlation(v, lags)
+    total = np.zeros((3, 3))
+    for i, j in itertools.product(range(n), range(n)):
+        if abs(j - i) <= lags:
+            total += (s[i] * w[:, None]).T @ r[j - i + lags] @ (s[j] * w[:, None])
+    np.testing.assert_allclose(coloured_information(s, v, w, lags), total, atol=1e-10)
+    k = 3
+    assert r[lags + k, 0, 1] == pytest.approx(np.sum(v[:-k, 0] * v[k:, 1]) / (n - k))
