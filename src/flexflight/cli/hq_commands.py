@@ -1,39 +1,17 @@
 """``flexflight hq``, ``ride`` and ``track``: handling, ride and pilot-in-the-loop HTML reports.
 
-Each command builds the aircraft in several model variants — ``rigid``,
-``quasi-static``, ``flexible`` (dynamic modes) and ``extended`` (dynamic,
-every in-vacuo frequency × 0.5, seed 000's "extended flexible") — trims and
-linearizes each at the level condition, and writes one HTML report. The
-report is written only when every step succeeded; on an error the command
-prints it and writes nothing.
+The commands parse their options and call :mod:`flexflight.workflows.hq_evaluation`. The report
+is written only when every step succeeded; on an error the command prints it and writes
+nothing.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated, cast, get_args
 
-import numpy as np
-import scipy.signal
 import typer
 
-from flexflight.analysis import criteria as handling
-from flexflight.analysis.criteria.result import CriterionResult
-from flexflight.analysis.criteria.ride import ride_quality
-from flexflight.analysis.pilot.biodynamics import (
-    G0,
-    FeedthroughModel,
-    elastic_poles,
-    screen_coupling,
-)
-from flexflight.analysis.pilot.coupling_detector import detect_coupling
-from flexflight.analysis.pilot.models import (
-    UNCONFIRMED_PARAMETERS,
-    AttitudeLoop,
-    close_attitude_loops,
-)
-from flexflight.assembly.options import ModeSelection
 from flexflight.assembly.system import build_system
 from flexflight.cli.common import (
     AircraftArg,
@@ -46,21 +24,11 @@ from flexflight.cli.common import (
     level_condition,
 )
 from flexflight.errors import FlexflightError
-from flexflight.linearize import linearize
 from flexflight.linearize.linear_model import LinearModel
-from flexflight.report import hq_plots, pilot_plots
-from flexflight.report.html import Section, Table, write_report
-from flexflight.simulate import disturbances
-from flexflight.studies.seed000.tracking_task import compare, pilot_for
-from flexflight.trim import TrimCondition, trim
-
-VARIANTS: dict[str, ModeSelection] = {
-    "rigid": ModeSelection.rigid(),
-    "quasi-static": ModeSelection.quasi_static(),
-    "flexible": ModeSelection.dynamic(),
-    "extended": ModeSelection(frequency_scale=0.5),
-}
-"""Model variants by name."""
+from flexflight.report.html import Section, write_report
+from flexflight.simulate.disturbances import Severity
+from flexflight.trim import TrimCondition
+from flexflight.workflows import hq_evaluation
 
 Variants = Annotated[
     str,
@@ -78,55 +46,15 @@ def linear_models(
 ) -> tuple[dict[str, LinearModel], str, TrimCondition]:
     """Trimmed linear models of the chosen variants, a title and the level condition."""
     aircraft = aircraft_from(name)
-    chosen = [v.strip() for v in variants.split(",") if v.strip()]
-    unknown = [v for v in chosen if v not in VARIANTS]
-    if unknown or not chosen:
-        raise FlexflightError(f"--modes {variants!r}: choose from {list(VARIANTS)}")
-    if not aircraft.mode_names:
-        chosen = [v for v in chosen if v == "rigid"] or ["rigid"]
     condition = level_condition(build_system(aircraft, mass_case), speed, altitude)
-    models = {}
-    for variant in chosen:
-        system = build_system(aircraft, mass_case, VARIANTS[variant])
-        models[variant] = linearize(system, trim(system, condition), check=False)
+    chosen = [v.strip() for v in variants.split(",") if v.strip()]
+    models = hq_evaluation.linear_models(aircraft, mass_case, chosen, condition)
     title = f"{aircraft.name} at {condition.speed:.4g} m/s, {condition.altitude:.4g} m"
     return models, title, condition
 
 
-def _attempt(function: Callable[[], Any]) -> Any:
-    """The criterion result, or the reason it could not be computed."""
-    try:
-        return function()
-    except (FlexflightError, ValueError, np.linalg.LinAlgError) as error:
-        return str(error)
-
-
-def _criteria(model: LinearModel, aircraft_class: str, category: str) -> dict[str, Any]:
-    options = {"aircraft_class": aircraft_class, "category": category}
-    found: dict[str, Any] = {
-        "CAP": _attempt(lambda: handling.cap(model, **options)),
-        "pitch bandwidth": _attempt(lambda: handling.bandwidth(model, **options)),
-        "roll bandwidth": _attempt(
-            lambda: handling.bandwidth(model, "aileron", "phi", axis="roll", **options)
-        ),
-        "phase rate": _attempt(lambda: handling.phase_rate(model)),
-        "Gibson dropback": _attempt(lambda: handling.dropback(model)),
-        "C*": _attempt(lambda: handling.cstar(model)),
-        "Neal-Smith": _attempt(lambda: handling.neal_smith(model, **options)),
-        "Smith-Geddes": _attempt(lambda: handling.smith_geddes(model, **options)),
-    }
-    modes = _attempt(lambda: handling.mode_requirements(model, **options))
-    if isinstance(modes, dict):
-        found.update(modes)
-    else:
-        found["mode requirements"] = modes
-    return found
-
-
-def _level_cell(result: Any) -> str:
-    if isinstance(result, CriterionResult):
-        return result.level_text + ("" if result.confirmed or not result.boundaries else " *")
-    return f"n/a ({result})"[:80]
+def _write(out: Path, title: str, sections: list[Section]) -> None:
+    console.print(f"wrote {write_report(out, title, sections)}")
 
 
 @app.command()
@@ -142,70 +70,8 @@ def hq(
 ) -> None:
     """Handling-qualities criteria for each model variant, with level tables and charts."""
     models, title, _ = linear_models(aircraft, mass_case, variants, speed, altitude)
-    results = {v: _criteria(m, aircraft_class, category) for v, m in models.items()}
-    names = list(next(iter(results.values())))
-    table = Table(
-        ["criterion", *models], [[n, *(_level_cell(results[v][n]) for v in models)] for n in names]
-    )
-    figures = []
-    for name, chart in (
-        ("CAP", hq_plots.cap_chart),
-        ("pitch bandwidth", hq_plots.plane_chart),
-        ("Smith-Geddes", hq_plots.plane_chart),
-        ("C*", hq_plots.cstar_chart),
-    ):
-        done = [
-            (v, results[v][name]) for v in models if isinstance(results[v][name], CriterionResult)
-        ]
-        if done:
-            figures.append(chart([r for _, r in done], [v for v, _ in done]))
-    citations = sorted(
-        {
-            r.citation
-            for per in results.values()
-            for r in per.values()
-            if isinstance(r, CriterionResult) and r.citation
-        }
-    )
-    sections = [
-        Section(
-            f"Levels, class {aircraft_class}, category {category}",
-            ["* boundary not confirmed against the primary document.", *citations],
-            [table],
-            figures,
-        )
-    ]
-    console.print(f"wrote {write_report(out, f'Handling qualities: {title}', sections)}")
-
-
-def _gust_run(
-    model: LinearModel, condition: TrimCondition, severity: str, duration: float, seed: int
-) -> dict[str, Any]:
-    """Seat and station load factors in turbulence with pilots holding θ and φ."""
-    wanted = (("theta", "elevator", 1.5), ("phi", "aileron", 2.0))
-    loops = [  # the pilot holds each attitude the aircraft has a control for
-        AttitudeLoop(attitude, control, pilot_for("precision", model, control, attitude, wc, 0.25))
-        for attitude, control, wc in wanted
-        if control in model.inputs
-    ]
-    closed = close_attitude_loops(model, loops) if loops else model
-    outputs = [n for n in closed.outputs.names if n[:3] in ("ny_", "nz_")]
-    gusts = ["gust_u", "gust_v", "gust_w"]
-    sub = closed.select(inputs=gusts, outputs=outputs)
-    dt = 0.01
-    time = np.arange(0.0, duration, dt)
-    wind = disturbances.turbulence(
-        time,
-        condition.speed,
-        max(condition.altitude, 10.0),
-        severity,
-        seed=seed,  # type: ignore[arg-type]
-    )
-    u = np.column_stack([wind[g] for g in gusts])
-    _, y, _ = scipy.signal.dlsim(
-        scipy.signal.cont2discrete((sub.A, sub.B, sub.C, sub.D), dt), u, t=time
-    )
-    return {"time": time, **{n: G0 * y[:, i] for i, n in enumerate(outputs)}}
+    sections = hq_evaluation.handling_sections(models, aircraft_class, category)
+    _write(out, f"Handling qualities: {title}", sections)
 
 
 @app.command()
@@ -221,50 +87,12 @@ def ride(
     out: Out = Path("ride.html"),
 ) -> None:
     """ISO 2631-1 ride quality at every station in turbulence, per model variant."""
+    if turbulence not in get_args(Severity):
+        raise FlexflightError(f"--turbulence {turbulence!r}: expected one of {get_args(Severity)}")
     models, title, condition = linear_models(aircraft, mass_case, variants, speed, altitude)
-    rows = []
-    for variant, model in models.items():
-        run = _gust_run(model, condition, turbulence, duration, seed)
-        for name in (n for n in run if n != "time"):
-            axis, station = name.split("_", 1)
-            result = ride_quality(run[name], 100.0, "Wk" if axis == "nz" else "Wd")
-            rows.append(
-                [
-                    variant,
-                    station,
-                    axis[1],
-                    result.weighting,
-                    result.weighted_rms,
-                    result.vdv,
-                    result.crest_factor,
-                    ", ".join(b.wording for b in result.comfort),
-                ]
-            )
-    table = Table(
-        [
-            "model",
-            "station",
-            "axis",
-            "weighting",
-            "a_w [m/s²]",
-            "VDV [m/s^1.75]",
-            "crest",
-            "comfort",
-        ],
-        rows,
-    )
-    sections = [
-        Section(
-            f"{turbulence} turbulence (Dryden), pilots holding attitude",
-            [
-                "Comfort ranges: ISO 2631-1 Annex C, boundary not confirmed against the "
-                "primary document."
-            ],
-            [table],
-            [hq_plots.weighting_chart()],
-        )
-    ]
-    console.print(f"wrote {write_report(out, f'Ride quality: {title}', sections)}")
+    severity = cast(Severity, turbulence)
+    sections = hq_evaluation.ride_sections(models, condition, severity, duration, seed)
+    _write(out, f"Ride quality: {title}", sections)
 
 
 @app.command()
@@ -283,99 +111,10 @@ def track(
     out: Out = Path("track.html"),
 ) -> None:
     """Synthetic pitch/bank tracking task flown by the pilot model, with the coupling detector."""
-    models, title, _ = linear_models(aircraft, mass_case, variants, speed, altitude)
-    missing = [c for c in ("elevator", "aileron") if c not in next(iter(models.values())).inputs]
-    if missing:
-        raise FlexflightError(
-            f"track flies pitch and bank targets with 'elevator' and 'aileron'; "
-            f"{aircraft} has no {missing}"
-        )
-    path = [FeedthroughModel(gain=grip, polarity=polarity)] if grip > 0.0 else []
     try:
         pitch_c, roll_c = (float(x) for x in crossover.split(","))
     except ValueError as error:
         raise FlexflightError(f"--crossover {crossover!r}: expected PITCH,ROLL") from error
-    runs = compare(models, feedthrough=path, remnant=remnant, omega_c=(pitch_c, roll_c))
-    warnings = [
-        f"{label}: the pilot-vehicle loop is UNSTABLE (growth rate {run.growth_rate:.3g} 1/s); "
-        "its metrics describe a divergence — try other --crossover values."
-        for label, run in runs.items()
-        if not run.stable
-    ]
-    metrics = Table(
-        ["model", *next(iter(runs.values())).metrics()],
-        [[label, *run.metrics().values()] for label, run in runs.items()],
-    )
-    detector_rows, detector_figures = [], []
-    for label, run in runs.items():
-        frequencies = [abs(p) / (2 * np.pi) for p in elastic_poles(models[label]).values()]
-        result = detect_coupling(
-            run.signals["aileron_stick"],
-            run.signals["ay_seat"],
-            run.sample_rate,
-            elastic_frequencies=frequencies,
-        )
-        detector_rows += [[label, *row] for row in result.table()]
-        detector_figures.append(
-            pilot_plots.detector_segments(
-                result, run.signals["aileron_stick"], run.signals["ay_seat"], run.sample_rate
-            )
-        )
-    gains = np.linspace(0.0, max(4.0 * grip, 0.1), 81)
-    loci, labels = [], []
-    for label, model in models.items():
-        loops = [
-            AttitudeLoop("theta", "elevator", runs[label].pilots["theta"]),
-            AttitudeLoop("phi", "aileron", runs[label].pilots["phi"]),
-        ]
-        for locus in screen_coupling(model, loops, FeedthroughModel(), gains):
-            loci.append(locus)
-            labels.append(f"{label} P={locus.polarity:+.0f}")
-    onsets = [
-        [lab, mode, locus.onset(mode), locus.instability(mode)]
-        for locus, lab in zip(loci, labels, strict=True)
-        for mode in locus.elastic
-    ]
-    sections = [
-        Section(
-            "Tracking task (constructed seed 000 Fig. 13-style sequence)",
-            [*warnings, UNCONFIRMED_PARAMETERS],
-            [metrics],
-            [
-                pilot_plots.tracking_histories(runs),
-                pilot_plots.acceleration_psd(runs),
-                pilot_plots.stick_psd(runs),
-            ],
-        ),
-        Section(
-            "Biodynamic-coupling detector (aileron stick vs lateral seat acceleration)",
-            [],
-            [
-                Table(
-                    [
-                        "model",
-                        "segment",
-                        "span [s]",
-                        "f_i [Hz]",
-                        "peak [Hz]",
-                        "ratio [dB]",
-                        "γ²",
-                        "gain",
-                        "flagged",
-                    ],
-                    detector_rows,
-                )
-            ],
-            detector_figures,
-        ),
-        Section(
-            "Closed-loop root locus over the grip gain",
-            [
-                "Grip gains K_b [rad/(m/s²)] where an elastic branch reaches ζ = 0.02 and ζ = 0 "
-                "(nan: not in range)."
-            ],
-            [Table(["model", "mode", "ζ = 0.02 at", "unstable at"], onsets)],
-            [pilot_plots.coupling_locus_chart(loci, labels)],
-        ),
-    ]
-    console.print(f"wrote {write_report(out, f'Tracking task: {title}', sections)}")
+    models, title, _ = linear_models(aircraft, mass_case, variants, speed, altitude)
+    sections = hq_evaluation.tracking_sections(models, grip, polarity, remnant, (pitch_c, roll_c))
+    _write(out, f"Tracking task: {title}", sections)

@@ -19,8 +19,8 @@ from flexflight.cli.common import (
     error_console,
     level_condition,
 )
-from flexflight.report.aircraft_report import aircraft_sections
 from flexflight.report.html import write_report
+from flexflight.workflows.aircraft_report import aircraft_report
 
 
 @app.command()
@@ -34,7 +34,7 @@ def report(
     """Write an HTML report: trim, modes, eigenvectors, frequency and time responses."""
     ac = aircraft_from(aircraft)
     condition = level_condition(build_system(ac, mass_case), speed, altitude)
-    sections = aircraft_sections(
+    sections = aircraft_report(
         ac, condition, mass_case=mass_case, progress=lambda text: error_console.print(text)
     )
     title = f"{ac.name} at {condition.speed:.4g} m/s, {condition.altitude:.4g} m"

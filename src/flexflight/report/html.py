@@ -57,11 +57,17 @@ def _cell(value: object) -> str:
     return str(value)
 
 
+def figure_title(fig: Figure) -> str:
+    """The figure's suptitle, else its axes titles joined by "; "."""
+    titles = [fig.get_suptitle()] if fig.get_suptitle() else [a.get_title() for a in fig.axes]
+    return "; ".join(t for t in titles if t) or "figure"
+
+
 def _figure_html(fig: Figure) -> str:
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png", dpi=110)
     data = base64.b64encode(buffer.getvalue()).decode("ascii")
-    return f'<img alt="figure" src="data:image/png;base64,{data}"/>'
+    return f'<img alt="{html.escape(figure_title(fig))}" src="data:image/png;base64,{data}"/>'
 
 
 def render(title: str, sections: Sequence[Section]) -> str:

@@ -1,12 +1,16 @@
 """The command line: JSON contracts, non-SI input, errors without partial files."""
 
 import json
+import re
+from xml.etree import ElementTree
 
+import matplotlib.image
 import numpy as np
 import pytest
 from typer.testing import CliRunner
 
 from flexflight.cli.main import app
+from report_reading import assert_drawn
 
 runner = CliRunner()
 
@@ -126,7 +130,11 @@ def test_plot_writes_png_and_svg(tmp_path):
     assert run("simulate", "waszak-schmidt", "--duration", "1", "--out", str(out)).exit_code == 0
     result = run("plot", str(out), "--signals", "q,nz_pilot", "--out", str(tmp_path / "fig"))
     assert result.exit_code == 0, result.output
-    assert (tmp_path / "fig.png").stat().st_size > 1000 and (tmp_path / "fig.svg").exists()
+    assert_drawn(matplotlib.image.imread(tmp_path / "fig.png"))
+    raw = (tmp_path / "fig.svg").read_text(encoding="utf-8")
+    assert ElementTree.fromstring(raw).tag.endswith("svg")
+    labels = " ".join(re.findall(r"<!-- (.*?) -->", raw))  # matplotlib keeps each text here
+    assert "q" in labels and "nz_pilot" in labels  # the plotted signals label the axes
     missing = run("plot", str(out), "--signals", "nope", "--out", str(tmp_path / "x"))
     assert missing.exit_code != 0 and "nope" in str(missing.exception)
     assert not (tmp_path / "x.png").exists()

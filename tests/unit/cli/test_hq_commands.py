@@ -7,26 +7,65 @@ aircraft or an option is wrong.
 import pytest
 from typer.testing import CliRunner
 
+from flexflight import catalog
+from flexflight.analysis import criteria
 from flexflight.cli.main import app
+from flexflight.trim import TrimCondition
+from flexflight.workflows import hq_evaluation
+from report_reading import assert_drawn, read_report
 
 runner = CliRunner()
 
 
-@pytest.mark.parametrize(
-    ("command", "extra", "marker"),
-    [
-        ("hq", ["--class", "III", "--category", "B"], "Levels, class III"),
-        ("ride", ["--turbulence", "moderate", "--duration", "30"], "a_w"),
-        ("track", [], "Biodynamic-coupling detector"),
-    ],
-)
-def test_command_writes_one_html_report(tmp_path, command, extra, marker):
+def _run(tmp_path, command, *extra):
     out = tmp_path / f"{command}.html"
     result = runner.invoke(app, [command, "boeing-747", *extra, "--out", str(out)])
     assert result.exit_code == 0, result.output
     assert [p.name for p in tmp_path.iterdir()] == [out.name]
-    text = out.read_text(encoding="utf-8")
-    assert text.startswith("<!DOCTYPE html>") and marker in text and "data:image/png" in text
+    assert out.read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
+    return read_report(out)
+
+
+def _rigid_747():
+    aircraft = catalog.load("boeing-747")
+    condition = TrimCondition.level(*catalog.REFERENCE_CONDITIONS["boeing-747"])
+    return hq_evaluation.linear_models(aircraft, None, ["rigid"], condition)["rigid"]
+
+
+def test_hq_report_holds_the_criteria_levels(tmp_path):
+    report = _run(tmp_path, "hq", "--class", "III", "--category", "B")
+    levels = {row[0]: row[1] for row in report.table_after("criterion")[1:]}
+    cap = criteria.cap(_rigid_747(), aircraft_class="III", category="B")
+    assert levels["CAP"] == cap.level_text + " *"  # * : boundary unconfirmed
+    assert_drawn(report.figure("CAP, category B"))
+    assert_drawn(report.figure("C* step response"))
+
+
+def test_ride_report_holds_iso_2631_numbers_of_gaussian_turbulence(tmp_path):
+    report = _run(tmp_path, "ride", "--turbulence", "moderate", "--duration", "30")
+    rows = report.table_after("model")[1:]
+    stations = {s.name for s in catalog.load("boeing-747").stations}
+    assert {(r[1], r[2]) for r in rows} == {(s, a) for s in stations for a in "yz"}
+    for row in rows:
+        a_w, vdv = float(row[4]), float(row[5])
+        assert 0.0 < a_w < 1.0
+        # Dryden turbulence through a linear model is Gaussian: VDV = (∫a⁴dt)^¼ =
+        # (3 σ⁴ T)^¼ = 1.316 σ T^¼ (ISO 2631-1 §6.3.2 definition; E[a⁴] = 3σ⁴). A 30 s record
+        # leaves a few per cent of sampling scatter in the fourth moment.
+        assert vdv / (a_w * 30.0**0.25) == pytest.approx(3.0**0.25, rel=0.12)
+    assert_drawn(report.figure("ISO 2631-1 frequency weightings"))
+
+
+def test_track_report_holds_the_tracking_metrics_and_detector(tmp_path):
+    report = _run(tmp_path, "track")
+    header, *rows = report.table_after("model")
+    metrics = dict(zip(header, rows[0], strict=True))
+    assert metrics["model"] == "rigid"  # the 747 is rigid: the only variant
+    assert 0.0 < float(metrics["theta_rms_error_deg"]) < 10.0
+    assert float(metrics["growth_rate"]) < 0.0  # the closed pilot-aircraft loop is stable
+    detector = next(t for t in report.tables if t[0][:2] == ["model", "segment"])
+    assert len(detector) > 1 and all(row[-1] in ("yes", "no") for row in detector[1:])
+    assert_drawn(report.figure("rigid-body range"))
 
 
 @pytest.mark.parametrize(

@@ -15,8 +15,9 @@ from numpy.typing import ArrayLike
 
 from flexflight.analysis.criteria.levels import level_text, table, worst
 from flexflight.analysis.criteria.loes import LoesFit, acceptance_notes, fit_loes
-from flexflight.analysis.criteria.response import G0, reference_speed
+from flexflight.analysis.criteria.response import reference_speed
 from flexflight.analysis.criteria.result import CriterionResult, quantities
+from flexflight.core.atmosphere import G0
 from flexflight.errors import ModelError
 from flexflight.linearize.linear_model import LinearModel
 

@@ -17,8 +17,9 @@ import numpy as np
 
 from flexflight.analysis.criteria.gibson import DEFAULT_HOLD
 from flexflight.analysis.criteria.levels import read_data, tables
-from flexflight.analysis.criteria.response import G0, command_sign, short_term, step
+from flexflight.analysis.criteria.response import command_sign, short_term, step
 from flexflight.analysis.criteria.result import CriterionResult, quantities
+from flexflight.core.atmosphere import G0
 from flexflight.linearize.linear_model import LinearModel
 
 

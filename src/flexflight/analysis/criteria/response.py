@@ -34,8 +34,6 @@ from flexflight.model.signals import Signal, SignalSet
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
 
-G0 = 9.80665
-"""Standard gravity [m/s²] (load factors in g)."""
 
 
 def command_sign(model: LinearModel, input: str, output: str) -> float:

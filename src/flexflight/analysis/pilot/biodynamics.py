@@ -58,6 +58,7 @@ from flexflight.analysis.pilot.models import (
     transfer_function_block,
 )
 from flexflight.analysis.stability.root_locus import RootLocus, root_locus
+from flexflight.core.atmosphere import G0
 from flexflight.errors import ModelError
 from flexflight.linearize.linear_model import LinearModel
 from flexflight.model.signals import Signal, SignalSet
@@ -65,8 +66,6 @@ from flexflight.model.signals import Signal, SignalSet
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
 
-G0 = 9.80665
-"""Standard gravity [m/s²]: load factors × G0 = specific force."""
 MAYO_NUMERATOR = (5.19, 452.3)
 MAYO_DENOMINATOR = (1.0, 13.7, 452.3)
 """Mayo (1989) collective BDFT model as quoted in notes §5.3 [L, unconfirmed]."""

@@ -14,7 +14,7 @@ Every evaluation has a leading batch axis over parameter vectors, so the sensiti
 an estimator are one call with a (1 + n_θ)-row batch, not n_θ separate evaluations. The same
 object gives frequency responses (for CIFER-type fits) and time histories (for output error);
 :meth:`LinearStructure.simulate` discretizes exactly for inputs linear between samples
-(first-order hold, ``scipy.linalg.expm`` of the augmented matrix).
+(first-order hold, :mod:`flexflight.core.linear_simulation`).
 """
 
 from __future__ import annotations
@@ -25,8 +25,8 @@ from types import MappingProxyType
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.linalg import expm
 
+from flexflight.core.linear_simulation import discretize, propagate
 from flexflight.errors import IdentificationError
 from flexflight.linearize.linear_model import LinearModel
 from flexflight.model.signals import SignalSet
@@ -104,14 +104,7 @@ class StateSpaceMatrices:
         zero-order hold); from ``expm`` of the augmented matrix [[A h, B h, 0], [0, 0, I],
         [0, 0, 0]].
         """
-        a, b = self.A, self.B
-        batch, n, m = b.shape
-        augmented = np.zeros((batch, n + 2 * m, n + 2 * m))
-        augmented[:, :n, :n] = a * step
-        augmented[:, :n, n : n + m] = b * step
-        augmented[:, n : n + m, n + m :] = np.eye(m)
-        transition = expm(augmented)
-        return transition[:, :n, :n], transition[:, :n, n : n + m], transition[:, :n, n + m :]
+        return discretize(self.A, self.B, step)
 
     @property
     def D_total(self) -> FloatArray:
@@ -377,7 +370,7 @@ class LinearStructure:
             y, shape (b, n_t, n_y).
         """
         mats = self.matrices(theta)
-        batch, n = mats.F.shape[0], len(self.states)
+        batch = mats.F.shape[0]
         t = np.asarray(times, dtype=float)
         u = np.asarray(inputs, dtype=float)
         if u.ndim == 2:
@@ -392,15 +385,7 @@ class LinearStructure:
             raise IdentificationError("simulate needs uniform sample times; resample first")
         u = _delayed(t, u, mats.delays)
         a, b = mats.A, mats.B
-        phi, gamma1, gamma2 = mats.discretized(step)
-        x = np.zeros((batch, t.size, n))
-        if initial is not None:
-            x[:, 0] = np.broadcast_to(np.asarray(initial, dtype=float), (batch, n))
-        forcing = np.einsum("bij,btj->bti", gamma1 - gamma2, u[:, :-1]) + np.einsum(
-            "bij,btj->bti", gamma2, u[:, 1:]
-        )
-        for k in range(t.size - 1):
-            x[:, k + 1] = np.einsum("bij,bj->bi", phi, x[:, k]) + forcing[:, k]
+        x = propagate(*mats.discretized(step), u, initial, hold="linear")
         x_dot = np.einsum("bij,btj->bti", a, x) + np.einsum("bij,btj->bti", b, u)
         y = (
             np.einsum("bij,btj->bti", mats.H0, x)

@@ -22,8 +22,8 @@ an optional remnant (first-order low-passed white noise added to each stick)
 and optional arm feedthrough (:mod:`flexflight.analysis.pilot.biodynamics`).
 
 **Simulation.** The closed loop is linear: it is discretized once
-(:func:`scipy.signal.cont2discrete`, zero-order hold on the targets, which
-are piecewise linear, at :data:`SAMPLE_TIME`) and stepped. Accelerations at
+(:func:`flexflight.core.linear_simulation.simulate_linear`, zero-order hold on
+the targets, which are piecewise linear, at :data:`SAMPLE_TIME`) and stepped. Accelerations at
 the seat are specific forces ``g0·n_<axis>_<station>`` [m/s²] (what a seat
 accelerometer and the pilot's body sense), perturbations from trim.
 """
@@ -38,7 +38,7 @@ import scipy.signal
 from numpy.typing import NDArray
 
 from flexflight.analysis.criteria.ride import psd
-from flexflight.analysis.pilot.biodynamics import G0, FeedthroughModel, coupled_model
+from flexflight.analysis.pilot.biodynamics import FeedthroughModel, coupled_model
 from flexflight.analysis.pilot.models import (
     AttitudeLoop,
     PilotModel,
@@ -46,6 +46,8 @@ from flexflight.analysis.pilot.models import (
     precision_model,
     structural_model,
 )
+from flexflight.core.atmosphere import G0
+from flexflight.core.linear_simulation import simulate_linear
 from flexflight.errors import ModelError
 from flexflight.linearize.linear_model import LinearModel
 
@@ -287,7 +289,6 @@ def fly(
     outputs = ["theta", "phi", "theta_error", "phi_error", *sticks.values(), *seat]
     inputs = ["theta_target", "phi_target", "elevator", "aileron"]
     sub = model.select(inputs=inputs, outputs=outputs)
-    Ad, Bd, Cd, Dd, _ = scipy.signal.cont2discrete((sub.A, sub.B, sub.C, sub.D), sample_time)
     time = np.arange(0.0, targets.duration + sample_time / 2, sample_time)
     theta_t, phi_t = targets.at(time)
     rng = np.random.default_rng(seed)
@@ -299,10 +300,7 @@ def fly(
             _remnant(rng, time.size, sample_time, remnant, remnant_corner),
         ]
     )
-    x = np.zeros((time.size, Ad.shape[0]))
-    for k in range(time.size - 1):
-        x[k + 1] = Ad @ x[k] + Bd @ u[k]
-    y = x @ Cd.T + u @ Dd.T
+    y = simulate_linear(sub.A, sub.B, sub.C, sub.D, sample_time, u, hold="zero")
     column = {name: y[:, i] for i, name in enumerate(outputs)}
     signals = {
         "theta_target": theta_t,

@@ -75,6 +75,7 @@ from scipy.optimize import brentq
 
 from flexflight.assembly.system import build_system
 from flexflight.catalog import load
+from flexflight.core.atmosphere import G0
 from flexflight.errors import IdentificationError
 from flexflight.identify.data.input_design import AmplitudeLimit
 from flexflight.identify.frequency_domain.frequency_response import WINDOW_RULE_CONSTANT
@@ -91,8 +92,6 @@ from flexflight.trim import TrimCondition, trim
 
 FloatArray = NDArray[np.float64]
 
-GRAVITY = 9.80665
-"""Standard gravity g [m/s²]."""
 
 WING_BENDING_RATIO = 7.1
 """ω_wb · T_r of seed 002 Table 4 [-]."""
@@ -372,7 +371,7 @@ def _rigid_matrix(rigid: RigidLateral, yaw_damping_scale: float) -> FloatArray:
     theta = rigid.alpha
     return np.array(
         [
-            [d["Y_v"], d["Y_p"] + np.sin(theta), d["Y_r"] - 1.0, GRAVITY * np.cos(theta) / u0],
+            [d["Y_v"], d["Y_p"] + np.sin(theta), d["Y_r"] - 1.0, G0 * np.cos(theta) / u0],
             [d["L_beta"], d["L_p"], d["L_r"], 0.0],
             [d["N_beta"], d["N_p"], yaw_damping_scale * d["N_r"], 0.0],
             [0.0, 1.0, np.tan(theta), 0.0],
@@ -465,7 +464,7 @@ def wide_body_lateral(
     u0 = speed
     w0 = speed * np.sin(rigid.alpha)
     theta0 = rigid.alpha
-    g_cos = GRAVITY * np.cos(theta0)
+    g_cos = G0 * np.cos(theta0)
 
     def entry_yp(p: ParameterValues) -> FloatArray:
         return np.asarray(p["Y_p"] + w0 / u0, dtype=np.float64)

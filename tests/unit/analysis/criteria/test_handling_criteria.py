@@ -26,8 +26,9 @@ from flexflight.analysis.criteria import (
 )
 from flexflight.analysis.criteria.levels import WORSE, table
 from flexflight.analysis.criteria.neal_smith import closed_loop, compensator, pilot_gain
-from flexflight.analysis.criteria.response import G0, siso
+from flexflight.analysis.criteria.response import siso
 from flexflight.assembly.system import build_system
+from flexflight.core.atmosphere import G0
 from flexflight.linearize import linearize
 from flexflight.trim import TrimCondition, trim
 

@@ -22,7 +22,7 @@ from flexflight.analysis.criteria import (
 )
 from flexflight.analysis.criteria.levels import WORSE, table
 from flexflight.analysis.criteria.neal_smith import closed_loop, pilot_gain
-from flexflight.analysis.criteria.response import G0
+from flexflight.core.atmosphere import G0
 
 GRID = 1e-5  # relative, see the module docstring
 
