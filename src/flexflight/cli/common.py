@@ -9,7 +9,7 @@ from __future__ import annotations
 import json
 import sys
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated, Any, get_args
 
 import typer
 from rich.console import Console
@@ -91,6 +91,15 @@ def trimmed(
 ) -> tuple[System, TrimPoint]:
     system = system_from(name, mass_case, modes, scale)
     return system, trim_system(system, level_condition(system, speed, altitude))
+
+
+def choice(option: str, text: str, allowed: Any) -> Any:
+    """``text`` if it is one of the values of the ``Literal`` type ``allowed``, else an error
+    naming the option, the value and the choices."""
+    values = get_args(allowed)
+    if text not in values:
+        raise FlexflightError(f"{option} {text!r}: expected one of {', '.join(values)}")
+    return text
 
 
 def quantity(option: str, text: str, dimension: str) -> float:

@@ -8,7 +8,7 @@ nothing.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, cast, get_args
+from typing import Annotated
 
 import typer
 
@@ -20,6 +20,7 @@ from flexflight.cli.common import (
     Speed,
     aircraft_from,
     app,
+    choice,
     console,
     level_condition,
 )
@@ -87,10 +88,8 @@ def ride(
     out: Out = Path("ride.html"),
 ) -> None:
     """ISO 2631-1 ride quality at every station in turbulence, per model variant."""
-    if turbulence not in get_args(Severity):
-        raise FlexflightError(f"--turbulence {turbulence!r}: expected one of {get_args(Severity)}")
+    severity: Severity = choice("--turbulence", turbulence, Severity)
     models, title, condition = linear_models(aircraft, mass_case, variants, speed, altitude)
-    severity = cast(Severity, turbulence)
     sections = hq_evaluation.ride_sections(models, condition, severity, duration, seed)
     _write(out, f"Ride quality: {title}", sections)
 

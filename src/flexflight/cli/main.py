@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import numpy as np
 import typer
@@ -24,6 +24,7 @@ from flexflight.cli.common import (
     Speed,
     aircraft_from,
     app,
+    choice,
     console,
     emit,
     error_console,
@@ -36,6 +37,8 @@ from flexflight.io.results import load_dataset
 from flexflight.linearize import linearize as linearize_system
 from flexflight.simulate import RK4, disturbances
 from flexflight.simulate import simulate as run_simulation
+from flexflight.simulate.disturbances import Severity, TurbulenceModel
+from flexflight.simulate.simulate import InputSpec
 from flexflight.trim import TrimPoint
 
 
@@ -56,7 +59,11 @@ def catalog_command(as_json: Json = False) -> None:
 def info(aircraft: AircraftArg, as_json: Json = False) -> None:
     """Mass cases, controls, engines, modes and stations of an aircraft."""
     ac = aircraft_from(aircraft)
-    data = {
+    modes: list[dict[str, Any]] = [
+        {"name": m.name, "frequency": m.frequency, "damping": m.damping, "symmetry": m.symmetry}
+        for m in (ac.elastic.modes if ac.elastic else ())
+    ]
+    data: dict[str, Any] = {
         "name": ac.name,
         "description": ac.description,
         "source": ac.provenance.source,
@@ -68,10 +75,7 @@ def info(aircraft: AircraftArg, as_json: Json = False) -> None:
         "mass_cases": {n: {"mass": c.mass, "cg": c.cg.tolist()} for n, c in ac.mass_cases.items()},
         "controls": [c.name for c in ac.controls],
         "engines": [e.name for e in ac.engines],
-        "modes": [
-            {"name": m.name, "frequency": m.frequency, "damping": m.damping, "symmetry": m.symmetry}
-            for m in (ac.elastic.modes if ac.elastic else ())
-        ],
+        "modes": modes,
         "stations": [s.name for s in ac.stations],
         "notes": list(ac.provenance.notes),
     }
@@ -82,7 +86,7 @@ def info(aircraft: AircraftArg, as_json: Json = False) -> None:
     for key in ("mass_cases", "controls", "engines", "stations"):
         console.print(f"{key}: {data[key]}")
     table = Table("mode", "frequency [rad/s]", "damping", "symmetry")
-    for m in data["modes"]:  # type: ignore[union-attr]
+    for m in modes:
         table.add_row(m["name"], f"{m['frequency']:.3f}", f"{m['damping']:.3f}", m["symmetry"])
     console.print(table)
 
@@ -188,27 +192,20 @@ def simulate_command(
     t_end = quantity("--duration", duration, "time")
     dt = quantity("--step", step, "time")
     v = tp.condition.speed
-    signals = dict(parse_input(text, system, v) for text in inputs or [])
+    commands = dict(parse_input(text, system, v) for text in inputs or [])
+    signals: dict[str, InputSpec] = dict(commands)
     if turbulence is not None:
-        if turbulence not in ("light", "moderate", "severe"):
-            raise FlexflightError(
-                f"--turbulence {turbulence!r}: expected light, moderate or severe"
-            )
-        if turbulence_model not in ("dryden", "von_karman"):
-            raise FlexflightError(
-                f"--turbulence-model {turbulence_model!r}: expected dryden or von_karman"
-            )
         times = np.arange(0.0, t_end + dt / 2, dt)
         gusts = disturbances.turbulence(
             times,
             v,
             tp.condition.altitude,
-            turbulence,
-            turbulence_model,
-            seed,  # type: ignore[arg-type]
+            choice("--turbulence", turbulence, Severity),
+            choice("--turbulence-model", turbulence_model, TurbulenceModel),
+            seed,
         )
         for name, values in gusts.items():
-            signals[name] = values + (signals[name](times) if name in signals else 0.0)
+            signals[name] = values + (commands[name](times) if name in commands else 0.0)
     with Progress(console=error_console, transient=True, disable=as_json) as bar:
         task = bar.add_task("simulating", total=1.0)
         th = run_simulation(
@@ -250,7 +247,7 @@ def plot(
     missing = [n for n in names if n not in dataset]
     if missing:
         raise FlexflightError(
-            f"{result}: no signals {missing}; available: {sorted(dataset.data_vars)[:30]}"
+            f"{result}: no signals {missing}; available: {sorted(map(str, dataset.data_vars))[:30]}"
         )
     paths = save_figure(dataset_figure(dataset, names, title=str(result)), out)
     console.print("wrote " + ", ".join(map(str, paths)))

@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pint
@@ -22,7 +23,7 @@ from numpy.typing import NDArray
 
 FloatArray = NDArray[np.float64]
 
-_REGISTRY = pint.UnitRegistry()
+_REGISTRY: pint.UnitRegistry[Any] = pint.UnitRegistry()
 """The one registry of the package; read-only after import."""
 
 
@@ -118,7 +119,7 @@ class FileUnits:
         return to_si(1.0, dimension, self.default(dimension))
 
 
-def _parse(text: str) -> pint.Quantity:
+def _parse(text: str) -> pint.Quantity[Any]:
     """Parse a pint expression; every failure becomes a :class:`ValueError`."""
     if not text.strip():
         raise ValueError("empty unit expression")
@@ -129,13 +130,15 @@ def _parse(text: str) -> pint.Quantity:
     return _REGISTRY.Quantity(parsed)
 
 
-def _cycles_factor(quantity: pint.Quantity) -> float:
+def _cycles_factor(quantity: pint.Quantity[Any]) -> float:
     """2π per power of hertz: a hertz is one cycle (2π rad) per second."""
-    power = sum(exponent for name, exponent in quantity.unit_items() if name.endswith("hertz"))
-    return float((2.0 * math.pi) ** power)
+    # pint types unit exponents as any number; they are real (int or float) for units
+    exponents: list[Any] = [e for name, e in quantity.unit_items() if name.endswith("hertz")]
+    factor: float = (2.0 * math.pi) ** float(sum(exponents))
+    return factor
 
 
-def _quantity_to_si(quantity: pint.Quantity, dimension: Dimension, value: object) -> float:
+def _quantity_to_si(quantity: pint.Quantity[Any], dimension: Dimension, value: object) -> float:
     """Magnitude of ``quantity`` in the SI unit of ``dimension``."""
     target = _parse(dimension.si)
     if quantity.dimensionality != target.dimensionality:

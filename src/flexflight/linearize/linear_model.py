@@ -109,7 +109,7 @@ class LinearModel:
                 raise ModelError(f"{name!r} is neither a state nor an output")
         T = np.array(rows)
         # complete T to an invertible P with unit rows of states outside its span
-        complement = []
+        complement: list[FloatArray] = []
         for i in range(len(self.states)):
             trial = np.vstack([T, *complement, np.eye(len(self.states))[i]])
             if np.linalg.matrix_rank(trial, tol=1e-10) == trial.shape[0]:

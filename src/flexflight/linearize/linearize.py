@@ -26,7 +26,10 @@ FloatArray = NDArray[np.float64]
 class JacobianMethod(Protocol):
     """A way to differentiate a batch function."""
 
-    name: str
+    @property
+    def name(self) -> str:
+        """Name recorded in the linear model's diagnostics."""
+        ...
 
     def jacobian(self, function: Any, x0: FloatArray) -> FloatArray:
         """∂f/∂x [m, n] at x0 [n]."""
@@ -72,12 +75,12 @@ def linearize(
         difference of the two Jacobians in ``diagnostics["fd_max_rel_diff"]``.
     """
     point = getattr(point, "point", point)
-    method = ComplexStep() if method is None else method
+    jacobian_method: JacobianMethod = ComplexStep() if method is None else method
     n_x = len(system.chart_states)
     stacked = _stacked(system, point.time)
     z0 = np.concatenate([system.chart_from_state(point.state).real, point.input])
-    jac = method.jacobian(stacked, z0)
-    diagnostics: dict[str, Any] = {"method": method.name}
+    jac = jacobian_method.jacobian(stacked, z0)
+    diagnostics: dict[str, Any] = {"method": jacobian_method.name}
     if check:
         reference = CentralDifference().jacobian(stacked, z0)
         row_scale = np.max(np.abs(jac), axis=1, keepdims=True) + 1e-300

@@ -45,8 +45,11 @@ def split_axes(lin: LinearModel, tolerance: float = 1e-8) -> tuple[LinearModel, 
         float(np.max(np.abs(A[np.ix_(lat_idx, lon_idx)]), initial=0.0)),
     )
     if cross > tolerance * scale:
-        i, j = np.unravel_index(
-            np.argmax(np.abs(A[np.ix_(lon_idx, lat_idx)])), (len(lon_idx), len(lat_idx))
+        i, j = (
+            int(k)
+            for k in np.unravel_index(
+                np.argmax(np.abs(A[np.ix_(lon_idx, lat_idx)])), (len(lon_idx), len(lat_idx))
+            )
         )
         raise ModelError(
             f"axes are coupled: |A[{names[lon_idx[i]]}, {names[lat_idx[j]]}]| relative "

@@ -66,7 +66,8 @@ def vg_figure(result: FlutterResult, *, title: str | None = None) -> Figure:
         oscillatory = _complex_only(row)
         with np.errstate(invalid="ignore", divide="ignore"):
             top.plot(result.speeds, -oscillatory.real / np.abs(oscillatory), **style)
-        bottom.plot(result.speeds, row.real, **{**style, "label": None})
+        unlabelled: dict[str, Any] = {**style, "label": None}
+        bottom.plot(result.speeds, row.real, **unlabelled)
     for j, onset in enumerate(result.onsets):
         top.scatter([onset.speed], [0.0], **_ONSET)
         bottom.scatter([onset.speed], [0.0], **_ONSET)

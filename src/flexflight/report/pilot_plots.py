@@ -11,6 +11,7 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 from matplotlib.figure import Figure
+from numpy.typing import ArrayLike
 
 from flexflight.analysis.pilot.biodynamics import CouplingLocus
 from flexflight.analysis.pilot.coupling_detector import DetectorResult
@@ -84,7 +85,7 @@ def stick_psd(runs: Mapping[str, TrackingRun], name: str = "aileron_stick") -> F
 
 
 def detector_segments(
-    result: DetectorResult, stick: Sequence[float], acceleration: Sequence[float], rate: float
+    result: DetectorResult, stick: ArrayLike, acceleration: ArrayLike, rate: float
 ) -> Figure:
     """Seed 001 Fig. 4 style: normalized time history on top, one PSD panel per segment.
 

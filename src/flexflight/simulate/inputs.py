@@ -122,7 +122,8 @@ def linear_sweep(
     rate = (f_end - f_start) / duration
 
     def phase(tau: Array) -> Array:
-        return f_start * tau + 0.5 * rate * tau**2
+        cycles: Array = f_start * tau + 0.5 * rate * tau**2
+        return cycles
 
     return _sweep(times, amplitude, start, duration, fade, phase)
 

@@ -80,20 +80,36 @@ def _attempt(function: Callable[[], Any]) -> Any:
 
 
 def _criteria(model: LinearModel, aircraft_class: str, category: str) -> dict[str, Any]:
-    options = {"aircraft_class": aircraft_class, "category": category}
     found: dict[str, Any] = {
-        "CAP": _attempt(lambda: handling.cap(model, **options)),
-        "pitch bandwidth": _attempt(lambda: handling.bandwidth(model, **options)),
+        "CAP": _attempt(
+            lambda: handling.cap(model, aircraft_class=aircraft_class, category=category)
+        ),
+        "pitch bandwidth": _attempt(
+            lambda: handling.bandwidth(model, aircraft_class=aircraft_class, category=category)
+        ),
         "roll bandwidth": _attempt(
-            lambda: handling.bandwidth(model, "aileron", "phi", axis="roll", **options)
+            lambda: handling.bandwidth(
+                model,
+                "aileron",
+                "phi",
+                axis="roll",
+                aircraft_class=aircraft_class,
+                category=category,
+            )
         ),
         "phase rate": _attempt(lambda: handling.phase_rate(model)),
         "Gibson dropback": _attempt(lambda: handling.dropback(model)),
         "C*": _attempt(lambda: handling.cstar(model)),
-        "Neal-Smith": _attempt(lambda: handling.neal_smith(model, **options)),
-        "Smith-Geddes": _attempt(lambda: handling.smith_geddes(model, **options)),
+        "Neal-Smith": _attempt(
+            lambda: handling.neal_smith(model, aircraft_class=aircraft_class, category=category)
+        ),
+        "Smith-Geddes": _attempt(
+            lambda: handling.smith_geddes(model, aircraft_class=aircraft_class, category=category)
+        ),
     }
-    modes = _attempt(lambda: handling.mode_requirements(model, **options))
+    modes = _attempt(
+        lambda: handling.mode_requirements(model, aircraft_class=aircraft_class, category=category)
+    )
     if isinstance(modes, dict):
         found.update(modes)
     else:

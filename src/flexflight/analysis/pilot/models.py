@@ -278,7 +278,8 @@ def crossover_model(
     if t_lead > 0.0 and t_lag == 0.0:
         denominator = np.array([REALIZATION_LAG, 1.0])
     shape = np.polyval(numerator, 1j * omega_c) / np.polyval(denominator, 1j * omega_c)
-    gain = _gain_for_crossover(shape, plant_response(plant, input, output, omega_c)[0], omega_c)
+    at_crossover = complex(plant_response(plant, input, output, omega_c)[0])
+    gain = _gain_for_crossover(complex(shape), at_crossover, omega_c)
     return PilotModel(
         "crossover",
         np.trim_zeros(numerator * gain, "f"),
@@ -335,7 +336,8 @@ def precision_model(
     numerator = np.array([t_lead, 1.0])
     denominator = np.polymul([t_lag, 1.0], neuromuscular)
     shape = np.polyval(numerator, 1j * omega_c) / np.polyval(denominator, 1j * omega_c)
-    gain = _gain_for_crossover(shape, plant_response(plant, input, output, omega_c)[0], omega_c)
+    at_crossover = complex(plant_response(plant, input, output, omega_c)[0])
+    gain = _gain_for_crossover(complex(shape), at_crossover, omega_c)
     return PilotModel(
         "precision",
         np.trim_zeros(numerator * gain, "f"),
@@ -399,7 +401,8 @@ def structural_model(
     numerator = np.polymul(forward_num, pf_den)
     denominator = np.polyadd(np.polymul(forward_den, pf_den), np.polymul(pf_num, forward_num))
     shape = np.polyval(numerator, 1j * omega_c) / np.polyval(denominator, 1j * omega_c)
-    gain = _gain_for_crossover(shape, plant_response(plant, input, output, omega_c)[0], omega_c)
+    at_crossover = complex(plant_response(plant, input, output, omega_c)[0])
+    gain = _gain_for_crossover(complex(shape), at_crossover, omega_c)
     return PilotModel(
         "structural",
         numerator * gain,

@@ -74,7 +74,8 @@ class FrequencyResponse:
 
     def of(self, output: str, input: str) -> ComplexArray:
         """G(jω) of one pair [output unit / input unit], one value per frequency."""
-        return self.response[self.outputs.index(output), self.inputs.index(input)]
+        pair: ComplexArray = self.response[self.outputs.index(output), self.inputs.index(input)]
+        return pair
 
     def magnitude_db(self) -> FloatArray:
         """20 log10 |G| [dB re 1 output unit per input unit], axes as ``response``."""

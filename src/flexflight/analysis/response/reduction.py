@@ -273,7 +273,8 @@ class StepResponse:
 
     def of(self, output: str) -> FloatArray:
         """One output over time [output unit]."""
-        return self.values[self.outputs.index(output)]
+        history: FloatArray = self.values[self.outputs.index(output)]
+        return history
 
 
 def step_response(
