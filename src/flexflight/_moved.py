@@ -67,6 +67,7 @@ MOVED_NAMES: dict[str, dict[str, str]] = {
         name: "flexflight.studies.seed000.mode_cases"
         for name in ("case_responses", "extended_flexible", "mode_cases")
     },
+    "flexflight.analysis.stability.eigen_tracking": {"mac": "flexflight.core.modal_assurance"},
 }
 
 

@@ -27,6 +27,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import linear_sum_assignment
 
+from flexflight.core import modal_assurance
 from flexflight.errors import ModelError
 from flexflight.model.aircraft import Aircraft, CoefficientSet, ElasticMode, ElasticModel
 
@@ -136,6 +137,17 @@ def cross_products(
     cross, norms_a, norms_b
         ``φ_aᵢᵀ W φ_bⱼ`` of shape ``(n_a, n_b)``; ``φ_aᵢᵀ W φ_aᵢ`` and ``φ_bⱼᵀ W φ_bⱼ``.
     """
+    phi_a, phi_b, w, norms_a, norms_b = _weighted_shapes(modes_a, modes_b, stations, weights)
+    return phi_a.T @ w @ phi_b, norms_a, norms_b
+
+
+def _weighted_shapes(
+    modes_a: Sequence[ElasticMode],
+    modes_b: Sequence[ElasticMode],
+    stations: Sequence[str] | None,
+    weights: ArrayLike | None,
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray]:
+    """Shape matrices of both sets, W and the weighted norms; no shape may vanish."""
     if stations is None:
         stations = common_stations(modes_a, modes_b)
     w = _weight_matrix(weights, len(stations))
@@ -148,7 +160,7 @@ def cross_products(
     ]
     if empty:
         raise ModelError(f"modes {empty} have zero (weighted) shape at stations {list(stations)}")
-    return phi_a.T @ w @ phi_b, norms_a, norms_b
+    return phi_a, phi_b, w, norms_a, norms_b
 
 
 def mac_matrix(
@@ -160,8 +172,9 @@ def mac_matrix(
     """Modal assurance criterion between two mode sets (seed 000 section II.B, Fig. 2).
 
     ``MAC_ij = (φ_aᵢᵀ W φ_bⱼ)² / ((φ_aᵢᵀ W φ_aᵢ)(φ_bⱼᵀ W φ_bⱼ))`` on all six shape
-    components at the common stations: 1 for shapes that are multiples of
-    each other (whatever their sign and scale), 0 for W-orthogonal ones.
+    components at the common stations (:func:`flexflight.core.modal_assurance.mac`): 1 for
+    shapes that are multiples of each other (whatever their sign and scale), 0 for
+    W-orthogonal ones.
 
     Parameters
     ----------
@@ -177,8 +190,8 @@ def mac_matrix(
     numpy.ndarray
         MAC values in [0, 1], shape ``(len(modes_a), len(modes_b))``.
     """
-    cross, norms_a, norms_b = cross_products(modes_a, modes_b, stations, weights)
-    return np.clip(cross**2 / np.outer(norms_a, norms_b), 0.0, 1.0)
+    phi_a, phi_b, w, _, _ = _weighted_shapes(modes_a, modes_b, stations, weights)
+    return modal_assurance.mac(phi_a, phi_b, w)
 
 
 @dataclass(frozen=True)
@@ -370,8 +383,9 @@ def align(
     products: list[FloatArray] = []
     before: list[FloatArray] = []
     for modes in other_modes:
-        cross, norms_ref, norms = cross_products(ref_modes, modes, stations, weights)
-        mac = np.clip(cross**2 / np.outer(norms_ref, norms), 0.0, 1.0)
+        phi_ref, phi, w, _, _ = _weighted_shapes(ref_modes, modes, stations, weights)
+        cross = phi_ref.T @ w @ phi
+        mac = modal_assurance.mac(phi_ref, phi, w)
         rows, cols = linear_sum_assignment(mac, maximize=True)
         pairings.append(
             {int(i): int(j) for i, j in zip(rows, cols, strict=True) if mac[i, j] >= threshold}

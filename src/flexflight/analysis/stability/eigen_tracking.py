@@ -8,7 +8,8 @@ branches of point ``k`` by solving a linear assignment problem
 
 ``cost_ij = (1 − MAC(v_i, v_j)) + w · |λ_j − λ̂_i| / max(|λ_i|, |λ̂_i|, floor)``
 
-where ``MAC`` is the modal assurance criterion of the right eigenvectors in a
+where ``MAC`` is the modal assurance criterion
+(:func:`flexflight.core.modal_assurance.mac`) of the right eigenvectors in a
 fixed, scaled state basis and ``λ̂_i`` the eigenvalue of branch ``i``
 predicted by linear extrapolation from the previous two points (the previous
 value at the second point). The eigenvector term keeps two roots apart when
@@ -48,6 +49,7 @@ import scipy.optimize
 from numpy.typing import NDArray
 
 from flexflight.analysis.stability.modes import modes
+from flexflight.core import modal_assurance
 from flexflight.errors import ModelError
 from flexflight.linearize.linear_model import LinearModel
 
@@ -185,27 +187,6 @@ class TrackedSweep:
         }
 
 
-def mac(a: ComplexArray, b: ComplexArray) -> FloatArray:
-    """Modal assurance criterion of every column of ``a`` with every column of ``b``.
-
-    ``MAC_ij = |a_iᴴ b_j|² / (|a_i|² |b_j|²)``, 0 where a vector vanishes.
-
-    Parameters
-    ----------
-    a, b
-        Vectors as columns [n, m_a] and [n, m_b].
-
-    Returns
-    -------
-    numpy.ndarray
-        [m_a, m_b], each in [0, 1].
-    """
-    cross = np.abs(a.conj().T @ b) ** 2
-    norms = np.outer(np.sum(np.abs(a) ** 2, axis=0), np.sum(np.abs(b) ** 2, axis=0))
-    with np.errstate(invalid="ignore", divide="ignore"):
-        return np.asarray(np.where(norms > 0, cross / np.where(norms > 0, norms, 1.0), 0.0))
-
-
 def track(
     models: Sequence[LinearModel],
     parameter: Sequence[float] | FloatArray,
@@ -332,7 +313,7 @@ def _assign(
     weight: float,
 ) -> tuple[NDArray[np.intp], FloatArray, FloatArray]:
     """Order of ``values`` that continues each branch; the assigned MAC and continuity terms."""
-    correlation = mac(previous_vectors, vectors)
+    correlation = modal_assurance.mac(previous_vectors, vectors)
     floor = _FLOOR * max(float(np.max(np.abs(values))), 1.0)
     reference = np.maximum(np.maximum(np.abs(previous), np.abs(predicted)), floor)
     distance = np.abs(values[None, :] - predicted[:, None]) / reference[:, None]
@@ -393,3 +374,10 @@ def _branch_labels(
         seen[label] = seen.get(label, 0) + 1
         unique.append(label if seen[label] == 1 else f"{label} #{seen[label]}")
     return tuple(unique)
+
+
+def __getattr__(name: str) -> object:
+    """Names that moved elsewhere (``mac``), with a DeprecationWarning."""
+    from flexflight._moved import moved_name
+
+    return moved_name(__name__, name)

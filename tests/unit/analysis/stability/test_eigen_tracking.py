@@ -11,7 +11,8 @@ make the eigenvectors non-trivial move the roots by well under 1 %).
 import numpy as np
 import pytest
 
-from flexflight.analysis.stability.eigen_tracking import mac, track
+from flexflight.analysis.stability.eigen_tracking import track
+from flexflight.core.modal_assurance import mac
 from flexflight.linearize import LinearModel
 from flexflight.model.signals import SignalSet
 
