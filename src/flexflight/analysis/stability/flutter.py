@@ -9,8 +9,9 @@ by sorting) and finds where a tracked branch's real part changes sign:
 * **flutter**: a complex branch (oscillatory root) crosses the imaginary axis;
 * **divergence**: a real root crosses zero.
 
-Each crossing is refined by Brent's method (:func:`scipy.optimize.brentq`) on
-the real part of the tracked branch, the system re-trimmed and re-linearized
+Each crossing is refined by Brent's method
+(:func:`flexflight.analysis.stability.onset.refine_crossing`) on the real part
+of the tracked branch, the system re-trimmed and re-linearized
 at every trial speed, to ``refine_tolerance`` in speed. Because the rigid-body
 degrees of freedom are in the model, body-freedom flutter (short period
 coupling with first wing bending) appears as an ordinary flutter onset.
@@ -31,13 +32,16 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
-import scipy.optimize
 from numpy.typing import ArrayLike, NDArray
 
 from flexflight.analysis.stability.eigen_tracking import NEUTRAL, REAL, TrackedSweep, track
+from flexflight.analysis.stability.onset import Direction as Direction
+from flexflight.analysis.stability.onset import Onset as Onset
+from flexflight.analysis.stability.onset import OnsetType as OnsetType
+from flexflight.analysis.stability.onset import refine_crossing
 from flexflight.assembly.system import OperatingPoint, System, build_system
 from flexflight.errors import ModelError
 from flexflight.linearize import LinearModel, linearize_many
@@ -46,65 +50,12 @@ from flexflight.trim import TrimCondition, TrimPoint, trim_many
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
-OnsetType = Literal["flutter", "divergence"]
-Direction = Literal["destabilizing", "stabilizing"]
 Progress = Callable[[int, int], None]
 
 #: Points linearized together when a progress callback is given.
 CHUNK = 100
 #: Label prefixes of elastic branches.
 ELASTIC_PREFIXES = ("elastic ", "aeroelastic ")
-
-
-@dataclass(frozen=True)
-class Onset:
-    """A zero crossing of a tracked branch's real part, refined in speed.
-
-    Parameters
-    ----------
-    type
-        ``"flutter"`` (complex root) or ``"divergence"`` (real root).
-    speed
-        Refined crossing speed [m/s] (true airspeed).
-    frequency
-        |Im λ| at the crossing [rad/s] (0 for divergence).
-    mode
-        Label of the branch.
-    direction
-        ``"destabilizing"`` (stable below, unstable above) or ``"stabilizing"``.
-    rigid_body
-        Whether the branch is a rigid-body one (not ``elastic``/``aeroelastic``).
-    bracket
-        Sweep speeds [m/s] between which the sign changed.
-    real_part
-        Re λ of the branch at ``speed`` [1/s] (≈ 0: the refinement residual).
-    evaluations
-        Trim-and-linearize evaluations used by the refinement.
-    """
-
-    type: OnsetType
-    speed: float
-    frequency: float
-    mode: str
-    direction: Direction
-    rigid_body: bool
-    bracket: tuple[float, float]
-    real_part: float
-    evaluations: int
-
-    def to_dict(self) -> dict[str, object]:
-        """JSON-ready dict with ``type``, ``speed``, ``frequency``, ``mode`` and the rest."""
-        return {
-            "type": self.type,
-            "speed": self.speed,
-            "frequency": self.frequency,
-            "mode": self.mode,
-            "direction": self.direction,
-            "rigid_body": self.rigid_body,
-            "bracket": list(self.bracket),
-            "real_part": self.real_part,
-            "evaluations": self.evaluations,
-        }
 
 
 @dataclass(frozen=True)
@@ -468,27 +419,23 @@ def _refine(
     destabilizing: bool,
 ) -> Onset:
     speeds = tracking.parameter
-    seen: dict[float, complex] = {}
 
     def value(speed: float) -> complex:
-        if speed not in seen:
-            (model,), _ = linearizer.models([speed])
-            seen[speed] = complex(tracking.continue_at(k, model, speed)[branch])
-        return seen[speed]
+        (model,), _ = linearizer.models([speed])
+        return complex(tracking.continue_at(k, model, speed)[branch])
 
-    low, high = float(speeds[k]), float(speeds[k + 1])
-    root = float(scipy.optimize.brentq(lambda s: value(s).real, low, high, xtol=tolerance))
-    eigenvalue = value(root)
+    crossing = refine_crossing(value, float(speeds[k]), float(speeds[k + 1]), tolerance)
+    eigenvalue = crossing.value
     real = abs(eigenvalue.imag) <= REAL * max(abs(eigenvalue), 1.0)
     label = tracking.labels[branch]
     return Onset(
         type="divergence" if real else "flutter",
-        speed=root,
+        speed=crossing.speed,
         frequency=float(abs(eigenvalue.imag)),
         mode=label,
         direction="destabilizing" if destabilizing else "stabilizing",
         rigid_body=not label.startswith(ELASTIC_PREFIXES),
-        bracket=(low, high),
+        bracket=crossing.bracket,
         real_part=float(eigenvalue.real),
-        evaluations=len(seen),
+        evaluations=crossing.evaluations,
     )
