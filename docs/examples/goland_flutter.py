@@ -18,13 +18,9 @@ from pathlib import Path
 import numpy as np
 import scipy.linalg
 
+from flexflight.analysis.stability.clamped_wing import pk_analysis, state_space_onsets
 from flexflight.compose.strip import Quadrature
-from flexflight.compose.unsteady import (
-    finite_state_wing,
-    pk_analysis,
-    quasi_steady_matrices,
-    state_space_onsets,
-)
+from flexflight.compose.unsteady import finite_state_wing, quasi_steady_matrices
 from flexflight.model.lifting_surface import LiftingSurface
 from flexflight.model.modal_basis import ModalBasis
 from flexflight.report.canvas import new_figure
@@ -135,11 +131,11 @@ def main(folder: str = "docs/figures") -> None:
     print()
     v_divergence = np.sqrt(2 * q_divergence / DENSITY)
     print(f"divergence: q_D = {q_divergence:.1f} Pa, V_D = {v_divergence:.2f} m/s")
-    print("| model | kind | speed [m/s] | frequency [rad/s] | mode |")
+    print("| model | type | speed [m/s] | frequency [rad/s] | mode |")
     print("|---|---|---:|---:|---|")
     for label, onsets in (("quasi-steady", quasi), ("p-k", pk.onsets), ("finite-state", finite)):
         for o in onsets:
-            print(f"| {label} | {o.kind} | {o.speed:.2f} | {o.frequency:.2f} | {o.mode} |")
+            print(f"| {label} | {o.type} | {o.speed:.2f} | {o.frequency:.2f} | {o.mode} |")
     fig = new_figure(7.0, 6.0)
     top, bottom = fig.subplots(2, 1, sharex=True)
     for m in range(3):
@@ -147,12 +143,12 @@ def main(folder: str = "docs/figures") -> None:
         bottom.plot(pk.speeds, pk.frequencies[:, m])
     top.axhline(0.0, color="k", lw=0.8)
     marks = [
-        (f"{label} {o.kind}", o.speed)
+        (f"{label} {o.type}", o.speed)
         for label, onsets in (("quasi-steady", quasi), ("finite-state", finite))
         for o in onsets
-        if o.kind == "flutter"
+        if o.type == "flutter"
     ]
-    marks.append(("divergence (all three)", next(o.speed for o in quasi if o.kind == "divergence")))
+    marks.append(("divergence (all three)", next(o.speed for o in quasi if o.type == "divergence")))
     for label, speed in marks:
         top.axvline(speed, color="0.4", ls="--", lw=0.8)
         top.annotate(label, (speed, 0.25), rotation=90, fontsize=7, va="top")

@@ -67,6 +67,19 @@ MOVED_NAMES: dict[str, dict[str, str]] = {
         name: "flexflight.studies.seed000.mode_cases"
         for name in ("case_responses", "extended_flexible", "mode_cases")
     },
+    "flexflight.compose.unsteady": {
+        **{
+            name: "flexflight.analysis.stability.clamped_wing"
+            for name in (
+                "NEUTRAL_DAMPING",
+                "PKOptions",
+                "PKResult",
+                "pk_analysis",
+                "state_space_onsets",
+            )
+        },
+        "Onset": "flexflight.analysis.stability.onset",
+    },
     "flexflight.analysis.stability.eigen_tracking": {"mac": "flexflight.core.modal_assurance"},
 }
 

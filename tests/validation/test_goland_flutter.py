@@ -43,14 +43,10 @@ import numpy as np
 import pytest
 
 import flexflight.catalog
+from flexflight.analysis.stability.clamped_wing import pk_analysis, state_space_onsets
 from flexflight.compose.fem import solve_modes
 from flexflight.compose.strip import Quadrature
-from flexflight.compose.unsteady import (
-    finite_state_wing,
-    pk_analysis,
-    quasi_steady_matrices,
-    state_space_onsets,
-)
+from flexflight.compose.unsteady import finite_state_wing, quasi_steady_matrices
 from flexflight.io.structure_file import load_structure
 from flexflight.model.lifting_surface import LiftingSurface
 
@@ -110,7 +106,7 @@ def test_finite_state_flutter_with_jones_lags(wing) -> None:
     onsets = state_space_onsets(
         lambda v: model.model(v, RHO).a, np.linspace(100.0, 160.0, 7), basis
     )
-    flutter = next(o for o in onsets if o.kind == "flutter")
+    flutter = next(o for o in onsets if o.type == "flutter")
     assert flutter.speed == pytest.approx(FLUTTER_SPEED, rel=0.03)
     assert flutter.frequency == pytest.approx(FLUTTER_FREQUENCY, rel=0.03)
 
@@ -125,7 +121,7 @@ def test_divergence_and_quasi_steady_flutter(wing) -> None:
     onsets = state_space_onsets(
         lambda v: matrices.state_matrix(v, RHO), np.linspace(20.0, 300.0, 29), basis
     )
-    kinds = {o.kind: o for o in onsets}
+    kinds = {o.type: o for o in onsets}
     assert kinds["divergence"].speed == pytest.approx(np.sqrt(2 * q_d / RHO), rel=1e-3)
     assert kinds["flutter"].mode == "mode2"
     assert kinds["flutter"].speed < 0.6 * FLUTTER_SPEED

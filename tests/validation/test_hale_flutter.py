@@ -21,14 +21,9 @@ import numpy as np
 import pytest
 
 from flexflight import catalog
+from flexflight.analysis.stability.clamped_wing import pk_analysis, state_space_onsets
 from flexflight.compose.fem import solve_modes
-from flexflight.compose.unsteady import (
-    JONES_WAGNER,
-    finite_state_wing,
-    pk_analysis,
-    quasi_steady_matrices,
-    state_space_onsets,
-)
+from flexflight.compose.unsteady import JONES_WAGNER, finite_state_wing, quasi_steady_matrices
 from flexflight.model.lifting_surface import LiftingSurface
 
 DENSITY = 0.0889  # [kg/m^3], 20 km
@@ -51,7 +46,7 @@ def test_pk_flutter_and_divergence(wing) -> None:  # type: ignore[no-untyped-def
     assert flutter is not None and flutter.mode == "mode3"  # 1st torsion drives it
     assert flutter.speed == pytest.approx(32.21, rel=0.03)
     assert flutter.frequency == pytest.approx(22.61, rel=0.03)
-    divergence = next(o for o in result.onsets if o.kind == "divergence")
+    divergence = next(o for o in result.onsets if o.type == "divergence")
     assert divergence.speed == pytest.approx(37.29, rel=0.01)
 
 
@@ -59,7 +54,7 @@ def test_finite_state_agrees_with_pk(wing) -> None:  # type: ignore[no-untyped-d
     basis, surface = wing
     model = finite_state_wing(basis, [surface], JONES_WAGNER)
     onsets = state_space_onsets(lambda v: model.model(v, DENSITY).a, SPEEDS, basis)
-    flutter = next(o for o in onsets if o.kind == "flutter")
+    flutter = next(o for o in onsets if o.type == "flutter")
     assert flutter.speed == pytest.approx(32.21, rel=0.03)
     qd = quasi_steady_matrices(basis, [surface]).divergence_dynamic_pressure()
     assert np.sqrt(2 * qd / DENSITY) == pytest.approx(37.29, rel=0.01)

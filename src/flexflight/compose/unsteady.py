@@ -1,5 +1,5 @@
 """Aeroelastic models of clamped wings from strip theory: quasi-steady system
-matrices, Theodorsen p-k flutter and a finite-state (indicial lag) model.
+matrices, Theodorsen's harmonic aerodynamics and a finite-state (indicial lag) model.
 
 The structure is a :class:`~flexflight.model.modal_basis.ModalBasis` of the
 clamped wing, M η̈ + D η̇ + K η = Q with M = diag(M_i), D = diag(2 ζ_i ω_i M_i)
@@ -32,17 +32,22 @@ quasi-steady model.
 State-space results are plain matrices with named states
 (:class:`FiniteStateModel`, :meth:`ClampedWingMatrices.state_matrix`): the
 linear-model type lives in a higher layer.
+
+This module builds the models only; their flutter and divergence analyses (the
+p-k method on :func:`harmonic_force_matrix`, onsets of the state-space models)
+are in :mod:`flexflight.analysis.stability.clamped_wing`. The names that moved
+there (``pk_analysis``, ``PKOptions``, ``PKResult``, ``state_space_onsets``,
+``Onset``, ``NEUTRAL_DAMPING``) still import from here for one release, with a
+:class:`DeprecationWarning`.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Literal
+from typing import Any
 
 import numpy as np
-import scipy.linalg
-import scipy.optimize
 import scipy.special
 from numpy.typing import ArrayLike, NDArray
 
@@ -60,9 +65,6 @@ from flexflight.model.modal_basis import ModalBasis
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
-#: |Re λ| / |λ| below which a root counts as undamped, not as crossing zero [-].
-NEUTRAL_DAMPING = 1e-9
-OnsetKind = Literal["flutter", "divergence"]
 
 
 def theodorsen(k: ArrayLike) -> ComplexArray:
@@ -136,30 +138,11 @@ JONES_WAGNER = IndicialApproximation(
 """R. T. Jones' two-lag approximation of Wagner's function."""
 
 
-@dataclass(frozen=True)
-class Onset:
-    """Where a clamped wing becomes unstable.
+def structural_matrices(basis: ModalBasis) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Structural M [kg m^2], D [kg m^2/s] and K [N m] of ``basis`` (η dimensionless).
 
-    Parameters
-    ----------
-    kind
-        ``"flutter"`` (a complex pair crosses) or ``"divergence"`` (a real root
-        crosses zero).
-    speed
-        Onset speed [m/s].
-    frequency
-        Frequency of the crossing root [rad/s] (0 for divergence).
-    mode
-        Mode that dominates the crossing root's modal displacements.
+    M = diag(M_i), D = diag(2 ζ_i ω_i M_i), K = diag(M_i ω_i²).
     """
-
-    kind: OnsetKind
-    speed: float
-    frequency: float
-    mode: str
-
-
-def _structure(basis: ModalBasis) -> tuple[FloatArray, FloatArray, FloatArray]:
     m = basis.generalized_masses
     omega = basis.frequencies
     zeta = basis.damping
@@ -170,7 +153,10 @@ def _state_names(mode_names: Sequence[str]) -> tuple[str, ...]:
     return tuple(f"eta:{m}" for m in mode_names) + tuple(f"eta_dot:{m}" for m in mode_names)
 
 
-def _second_order(mass: FloatArray, damping: FloatArray, stiffness: FloatArray) -> FloatArray:
+def second_order_state_matrix(
+    mass: FloatArray, damping: FloatArray, stiffness: FloatArray
+) -> FloatArray:
+    """A of ẋ = A x, x = [η, η̇], for M η̈ + D η̇ + K η = 0."""
     n = mass.shape[0]
     solve_k = np.linalg.solve(mass, stiffness)
     solve_d = np.linalg.solve(mass, damping)
@@ -227,7 +213,7 @@ class ClampedWingMatrices:
     def state_matrix(self, speed: float, density: float) -> FloatArray:
         """A of ẋ = A x, x = [η, η̇], at ``speed`` [m/s] and ``density`` [kg/m^3]."""
         qbar = 0.5 * density * speed**2
-        return _second_order(
+        return second_order_state_matrix(
             self.mass,
             self.damping - 0.5 * density * speed * self.aero_damping,
             self.stiffness - qbar * self.aero_stiffness,
@@ -280,7 +266,7 @@ def quasi_steady_matrices(
     n = len(basis.names)
     eta = len(loads.features) - 2 * n
     alpha = loads.features.index("alpha")
-    mass, damping, stiffness = _structure(basis)
+    mass, damping, stiffness = structural_matrices(basis)
     return ClampedWingMatrices(
         mode_names=basis.names,
         mass=mass,
@@ -293,29 +279,73 @@ def quasi_steady_matrices(
 
 
 @dataclass(frozen=True)
-class _Sections:
-    """Per-point data of the unsteady strip model."""
+class UnsteadySections:
+    """Per-point section data of the unsteady strip model (notation of the module notes).
 
-    semichord: FloatArray  # b [m]
-    position: FloatArray  # a: reference line aft of mid-chord [semichords]
-    ac_offset: FloatArray  # e [m]
-    slope: FloatArray  # a_l [1/rad]
-    weight: FloatArray  # [m]
-    up: FloatArray  # −n_z: onset-angle influence [-]
-    plunge: FloatArray  # [P, n]
-    twist: FloatArray  # [P, n]
-    work: FloatArray  # −h + e α [P, n]
+    Build with :func:`unsteady_sections`. One entry per strip integration point
+    (P of them); mode arrays are [P, n].
+
+    Parameters
+    ----------
+    point_names
+        ``<surface>[<index>]`` per point.
+    semichord
+        b [m].
+    position
+        a: reference line aft of mid-chord [semichords].
+    ac_offset
+        e: aerodynamic centre ahead of the reference line [m].
+    slope
+        Section lift slope a_l [1/rad].
+    weight
+        Spanwise integration weight [m].
+    up
+        −n_z: influence of the clamp's onset angle [-].
+    plunge, twist
+        Plunge h (down) [m] and twist α (nose up) [rad] per unit η, [P, n].
+    work
+        −h + e α per unit η, [P, n]: virtual work of the circulatory lift [m].
+    """
+
+    point_names: tuple[str, ...]
+    semichord: FloatArray
+    position: FloatArray
+    ac_offset: FloatArray
+    slope: FloatArray
+    weight: FloatArray
+    up: FloatArray
+    plunge: FloatArray
+    twist: FloatArray
+    work: FloatArray
 
 
-def _sections(
-    basis: ModalBasis, surfaces: Sequence[LiftingSurface], quadrature: Quadrature
-) -> tuple[_Sections, tuple[str, ...]]:
+def unsteady_sections(
+    basis: ModalBasis,
+    surfaces: Sequence[LiftingSurface],
+    quadrature: Quadrature = DEFAULT_QUADRATURE,
+) -> UnsteadySections:
+    """Section data of a clamped wing's strips for the unsteady (Theodorsen) aerodynamics.
+
+    Parameters
+    ----------
+    basis
+        Modes of the clamped wing.
+    surfaces
+        Its lifting surfaces (no downwash).
+    quadrature
+        Spanwise integration.
+
+    Returns
+    -------
+    UnsteadySections
+    """
     points = _clamped_points(basis, surfaces, quadrature)
     b = 0.5 * points.chord
     names = tuple(
         f"{surfaces[s].name}[{i}]" for s, i in zip(points.surface, points.span_index, strict=True)
     )
-    sections = _Sections(
+    return UnsteadySections(
+        point_names=names,
         semichord=b,
         position=points.ac_offset / b - 0.5,
         ac_offset=points.ac_offset,
@@ -326,11 +356,32 @@ def _sections(
         twist=points.twist,
         work=-points.plunge + points.ac_offset[:, None] * points.twist,
     )
-    return sections, names
 
 
-def _harmonic_forces(s: _Sections, omega: float, speed: float, density: float) -> ComplexArray:
-    """Generalized aerodynamic forces H(ω) [N m] per unit η in harmonic motion."""
+def harmonic_force_matrix(
+    s: UnsteadySections, omega: float, speed: float, density: float
+) -> ComplexArray:
+    """Generalized aerodynamic forces H(ω) [N m] per unit η in harmonic motion.
+
+    Q = H(ω) η for η = η̂ e^{iωt}, with Theodorsen's C(k) at k = ω b / V per strip
+    (the section loads of the module notes).
+
+    Parameters
+    ----------
+    s
+        Section data, :func:`unsteady_sections`.
+    omega
+        Frequency [rad/s], > 0.
+    speed
+        Airspeed [m/s], > 0.
+    density
+        Air density [kg/m^3].
+
+    Returns
+    -------
+    ndarray of complex
+        H [n, n]: row i the generalized force on mode i.
+    """
     b, a, e = s.semichord, s.position, s.ac_offset
     jw = 1j * omega
     circulation = s.slope * density * speed * b * theodorsen(omega * b / speed)
@@ -348,193 +399,6 @@ def _harmonic_forces(s: _Sections, omega: float, speed: float, density: float) -
         s.twist * s.weight[:, None]
     ).T @ moment
     return result
-
-
-@dataclass(frozen=True)
-class PKOptions:
-    """Iteration of the p-k method.
-
-    Parameters
-    ----------
-    tolerance
-        Convergence of each branch's frequency, relative [-].
-    max_iterations
-        Iterations per branch and speed.
-    min_reduced_frequency
-        Lower bound of k = ω b̄ / V used in the aerodynamics (divergence
-        branches approach ω = 0) [-].
-    """
-
-    tolerance: float = 1e-9
-    max_iterations: int = 100
-    min_reduced_frequency: float = 1e-4
-
-    def __post_init__(self) -> None:
-        if not (self.tolerance > 0.0 and self.max_iterations >= 1):
-            raise ModelError("PKOptions: tolerance > 0 and max_iterations >= 1 required")
-        if not self.min_reduced_frequency > 0.0:
-            raise ModelError("PKOptions: min_reduced_frequency must be positive")
-
-
-@dataclass(frozen=True)
-class PKResult:
-    """p-k solution per speed and branch.
-
-    Parameters
-    ----------
-    speeds
-        Airspeeds [m/s].
-    density
-        Air density [kg/m^3].
-    mode_names
-        Branches, named after the in-vacuo mode each starts from.
-    eigenvalues
-        p = σ + iω [1/s], ``[n_speeds, n_modes]``.
-    converged
-        Whether each branch's frequency iteration converged.
-    onsets
-        Flutter and divergence crossings (damping through zero, refined),
-        by speed.
-    """
-
-    speeds: FloatArray
-    density: float
-    mode_names: tuple[str, ...]
-    eigenvalues: ComplexArray
-    converged: NDArray[np.bool_]
-    onsets: tuple[Onset, ...]
-
-    @property
-    def frequencies(self) -> FloatArray:
-        """ω [rad/s], ``[n_speeds, n_modes]``."""
-        result: FloatArray = np.abs(self.eigenvalues.imag)
-        return result
-
-    @property
-    def damping(self) -> FloatArray:
-        """Damping ratio ζ = −σ / |p| [-]; negative is unstable."""
-        result: FloatArray = -self.eigenvalues.real / np.maximum(np.abs(self.eigenvalues), 1e-300)
-        return result
-
-    @property
-    def flutter(self) -> Onset | None:
-        """The lowest flutter onset, if any."""
-        return next((o for o in self.onsets if o.kind == "flutter"), None)
-
-
-def _pk_root(
-    s: _Sections,
-    structure: tuple[FloatArray, FloatArray, FloatArray],
-    speed: float,
-    density: float,
-    guess: complex,
-    options: PKOptions,
-) -> tuple[complex, bool]:
-    """One p-k branch at ``speed`` from ``guess``: each iteration takes the root
-    nearest the previous one, until its ω is the one the aerodynamics used."""
-    mass, damping, stiffness = structure
-    floor = options.min_reduced_frequency * speed / float(np.mean(s.semichord))
-    omega, root = max(abs(guess.imag), floor), guess
-    for _ in range(options.max_iterations):
-        forces = _harmonic_forces(s, omega, speed, density)
-        matrix = _second_order(mass, damping - forces.imag / omega, stiffness - forces.real)
-        roots = np.linalg.eigvals(matrix)
-        roots = roots[roots.imag >= 0.0]
-        root = complex(roots[np.argmin(np.abs(roots - root))])
-        new = max(root.imag, floor)
-        if abs(new - omega) <= options.tolerance * max(new, floor):
-            return root, True
-        omega = new
-    return root, False
-
-
-def _dominant_mode(vector: ComplexArray, basis: ModalBasis) -> str:
-    """The mode with the largest strain energy ½ M_i ω_i² |η_i|² in ``vector``."""
-    n = len(basis.names)
-    energy = basis.generalized_masses * basis.frequencies**2 * np.abs(vector[:n]) ** 2
-    return basis.names[int(np.argmax(energy))]
-
-
-def pk_analysis(
-    basis: ModalBasis,
-    surfaces: Sequence[LiftingSurface],
-    density: float,
-    speeds: ArrayLike,
-    options: PKOptions = PKOptions(),
-    quadrature: Quadrature = DEFAULT_QUADRATURE,
-) -> PKResult:
-    """p-k flutter analysis of a clamped wing with Theodorsen strip aerodynamics.
-
-    At each speed, each branch solves (p² M + p (D − Im H(ω)/ω) + K − Re H(ω)) η = 0
-    for the root nearest the branch's root at the previous speed and iterates
-    until ω = Im p (Hassig 1971, J. Aircraft 8(11), the p-k method). Onsets
-    are where a branch's damping changes sign, refined by root finding on the
-    continued branch; a branch whose frequency is below 1 % of its in-vacuo
-    value there is a divergence.
-
-    Parameters
-    ----------
-    basis
-        Modes of the clamped wing.
-    surfaces
-        Its lifting surfaces.
-    density
-        Air density [kg/m^3].
-    speeds
-        Increasing airspeeds [m/s], > 0; the first should be well below flutter.
-    options
-        Iteration settings.
-    quadrature
-        Spanwise integration.
-
-    Returns
-    -------
-    PKResult
-    """
-    speeds = np.asarray(speeds, dtype=float)
-    if speeds.ndim != 1 or speeds.size < 2 or np.any(speeds <= 0) or np.any(np.diff(speeds) <= 0):
-        raise ModelError("pk_analysis: speeds must increase strictly and be positive")
-    s, _ = _sections(basis, surfaces, quadrature)
-    structure = _structure(basis)
-    n = len(basis.names)
-    roots = np.zeros((speeds.size, n), dtype=complex)
-    converged = np.zeros((speeds.size, n), dtype=bool)
-    guesses = [complex(0.0, w) for w in basis.frequencies]
-    for i, speed in enumerate(speeds):
-        for m in range(n):
-            roots[i, m], converged[i, m] = _pk_root(
-                s, structure, float(speed), density, guesses[m], options
-            )
-            guesses[m] = complex(roots[i, m])
-    onsets: list[Onset] = []
-    damping = -roots.real / np.maximum(np.abs(roots), 1e-300)
-    for m in range(n):
-        # a branch without aerodynamic or structural damping (strip theory gives
-        # in-plane bending none) only crosses zero by round-off: not an onset
-        crossing = np.flatnonzero(
-            (damping[:-1, m] > NEUTRAL_DAMPING) & (damping[1:, m] <= -NEUTRAL_DAMPING)
-        )
-        if crossing.size == 0:
-            continue
-        i = int(crossing[0])
-        start = complex(roots[i, m])
-
-        def branch_damping(speed: float, start: complex = start) -> float:
-            return _pk_root(s, structure, speed, density, start, options)[0].real
-
-        speed = float(scipy.optimize.brentq(branch_damping, speeds[i], speeds[i + 1], xtol=1e-6))
-        root = _pk_root(s, structure, speed, density, start, options)[0]
-        kind: OnsetKind = "divergence" if root.imag < 0.01 * basis.frequencies[m] else "flutter"
-        frequency = 0.0 if kind == "divergence" else root.imag
-        onsets.append(Onset(kind, speed, frequency, basis.names[m]))
-    return PKResult(
-        speeds=speeds,
-        density=density,
-        mode_names=basis.names,
-        eigenvalues=roots,
-        converged=converged,
-        onsets=tuple(sorted(onsets, key=lambda o: o.speed)),
-    )
 
 
 @dataclass(frozen=True)
@@ -583,7 +447,7 @@ class FiniteStateWing:
     mode_names: tuple[str, ...]
     point_names: tuple[str, ...]
     approximation: IndicialApproximation
-    _strips: _Sections
+    _strips: UnsteadySections
     _matrices: tuple[FloatArray, FloatArray, FloatArray]
 
     def model(self, speed: float, density: float) -> FiniteStateModel:
@@ -657,72 +521,18 @@ def finite_state_wing(
     FiniteStateWing
         Call :meth:`FiniteStateWing.model` for the matrices at a speed.
     """
-    sections, names = _sections(basis, surfaces, quadrature)
-    return FiniteStateWing(basis.names, names, approximation, sections, _structure(basis))
-
-
-def state_space_onsets(
-    state_matrix: Callable[[float], FloatArray],
-    speeds: ArrayLike,
-    basis: ModalBasis,
-) -> tuple[Onset, ...]:
-    """First flutter and first divergence onset of a speed-dependent linear system.
-
-    Flutter: the largest real part of the complex roots becomes positive;
-    divergence: a real root crosses zero (det A changes sign). Both must be
-    stable at the first speed; they are found on the grid and refined by
-    Brent's method.
-
-    Parameters
-    ----------
-    state_matrix
-        A(V) of ẋ = A x whose first states are the modal displacements of
-        ``basis``.
-    speeds
-        Increasing airspeeds [m/s] to scan.
-    basis
-        The modes, to name the one with the largest strain energy in the
-        crossing root.
-
-    Returns
-    -------
-    tuple of Onset
-        At most one flutter and one divergence onset, by speed.
-    """
-    speeds = np.asarray(speeds, dtype=float)
-
-    def flutter_growth(speed: float) -> float:
-        roots = np.linalg.eigvals(state_matrix(speed))
-        complex_roots = roots[np.abs(roots.imag) > 1e-6 * np.maximum(1.0, np.abs(roots))]
-        # undamped roots (e.g. in-plane bending, which strip theory leaves
-        # without aerodynamic damping) sit on the axis by round-off: ignored
-        damped = complex_roots[np.abs(complex_roots.real) > NEUTRAL_DAMPING * np.abs(complex_roots)]
-        return float(np.max(damped.real)) if damped.size else -np.inf
-
-    def divergence_measure(speed: float) -> float:
-        matrix = state_matrix(speed)
-        sign = float(np.linalg.slogdet(matrix)[0])
-        return sign * float(np.min(np.abs(np.linalg.eigvals(matrix))))
-
-    scans: tuple[tuple[OnsetKind, Callable[[float], float]], ...] = (
-        ("flutter", flutter_growth),
-        ("divergence", lambda speed: -divergence_measure(speed)),
+    sections = unsteady_sections(basis, surfaces, quadrature)
+    return FiniteStateWing(
+        basis.names, sections.point_names, approximation, sections, structural_matrices(basis)
     )
-    onsets: list[Onset] = []
-    for kind, growth in scans:
-        values = np.array([growth(float(v)) for v in speeds])
-        unstable = np.flatnonzero(values > 0.0)
-        if values[0] >= 0.0 or unstable.size == 0:
-            continue
-        i = int(unstable[0]) - 1
-        speed = float(scipy.optimize.brentq(growth, speeds[i], speeds[i + 1], xtol=1e-8))
-        roots, vectors = scipy.linalg.eig(state_matrix(speed))
-        if kind == "flutter":
-            candidates = np.flatnonzero(roots.imag > 1e-6 * np.maximum(1.0, np.abs(roots)))
-            index = int(candidates[np.argmax(roots.real[candidates])])
-            frequency = float(roots.imag[index])
-        else:
-            index, frequency = int(np.argmin(np.abs(roots))), 0.0
-        mode = _dominant_mode(vectors[:, index], basis)
-        onsets.append(Onset(kind, speed, frequency, mode))
-    return tuple(sorted(onsets, key=lambda o: o.speed))
+
+
+def __getattr__(name: str) -> Any:
+    """Names that moved to :mod:`flexflight.analysis.stability.clamped_wing`, with a warning.
+
+    ``flexflight._moved`` imports the new module by name at call time: compose (L2) does
+    not import analysis (L4) statically.
+    """
+    from flexflight._moved import moved_name
+
+    return moved_name(__name__, name)

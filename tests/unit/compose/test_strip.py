@@ -12,14 +12,15 @@ import numpy as np
 import pytest
 import scipy.linalg
 
+from flexflight.analysis.stability.clamped_wing import pk_analysis, state_space_onsets
 from flexflight.compose.strip import Quadrature, strip_coefficients, strip_points
 from flexflight.compose.unsteady import (
     JONES_WAGNER,
     finite_state_wing,
-    pk_analysis,
+    harmonic_force_matrix,
     quasi_steady_matrices,
-    state_space_onsets,
     theodorsen,
+    unsteady_sections,
 )
 from flexflight.errors import ModelError
 from flexflight.model.aircraft import ReferenceGeometry
@@ -148,7 +149,7 @@ def test_finite_state_and_quasi_steady_diverge_at_the_closed_form_speed() -> Non
     speeds = np.linspace(0.8 * v_d, 1.1 * v_d, 4)
     wing = finite_state_wing(basis, surfaces, quadrature=Quadrature(2))
     onsets = state_space_onsets(lambda v: wing.model(v, RHO).a, speeds, basis)
-    divergence = [o for o in onsets if o.kind == "divergence"]
+    divergence = [o for o in onsets if o.type == "divergence"]
     assert divergence[0].speed == pytest.approx(v_d, rel=1e-3)
 
 
@@ -434,6 +435,24 @@ def test_jones_approximation_matches_theodorsen() -> None:
     assert JONES_WAGNER.lift_deficiency(1e6) == pytest.approx(0.5, abs=1e-5)
 
 
+def test_harmonic_forces_tend_to_the_quasi_steady_aerodynamic_stiffness() -> None:
+    # C(0) = 1 and the apparent-mass terms vanish with ω: Re H(ω → 0) = q̄ K_a
+    # (the error falls like k, measured 1.5e-7 at ω = 1e-5 rad/s).
+    basis = cantilever_basis(n_nodes=11, n_bending=2, n_torsion=2)
+    surfaces = [surface(basis)]
+    sections = unsteady_sections(basis, surfaces, Quadrature(2))
+    matrices = quasi_steady_matrices(basis, surfaces, Quadrature(2))
+    speed = 80.0
+    forces = harmonic_force_matrix(sections, 1e-5, speed, RHO)
+    np.testing.assert_allclose(
+        forces.real,
+        0.5 * RHO * speed**2 * matrices.aero_stiffness,
+        rtol=0,
+        atol=1e-6 * np.abs(forces.real).max(),
+    )
+    assert len(sections.point_names) == sections.semichord.size
+
+
 def typical_section_basis() -> ModalBasis:
     """A spanwise-uniform wing: the coupled plunge-pitch modes of a typical section.
 
@@ -474,11 +493,11 @@ def test_pk_and_finite_state_flutter_agree_for_a_typical_section() -> None:
     assert flutter is not None
     model = finite_state_wing(basis, [wing], quadrature=Quadrature(1))
     onsets = state_space_onsets(lambda v: model.model(v, RHO).a, speeds, basis)
-    finite = next(o for o in onsets if o.kind == "flutter")
+    finite = next(o for o in onsets if o.type == "flutter")
     assert finite.speed == pytest.approx(flutter.speed, rel=0.03)
     assert finite.frequency == pytest.approx(flutter.frequency, rel=0.03)
     # Quasi-steady (C = 1) couples the circulatory lift without its lag and
     # deficiency: a different, here lower, flutter speed.
     matrices = quasi_steady_matrices(basis, [wing], Quadrature(1))
     quasi = state_space_onsets(lambda v: matrices.state_matrix(v, RHO), speeds, basis)
-    assert next(o for o in quasi if o.kind == "flutter").speed < flutter.speed
+    assert next(o for o in quasi if o.type == "flutter").speed < flutter.speed
