@@ -3,7 +3,7 @@
 Importing an old name warns (:class:`DeprecationWarning`) and gives the module at its new
 place; submodules of a moved package follow it (``flexflight.analysis.handling.cap`` is
 ``flexflight.analysis.criteria.cap``). :data:`MOVED_NAMES` does the same for names that a
-package no longer re-exports because they moved to a higher layer.
+module no longer defines because they moved to another module.
 """
 
 from __future__ import annotations
