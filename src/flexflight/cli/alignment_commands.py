@@ -3,15 +3,10 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
-import numpy as np
 import typer
-from rich.table import Table
 
-from flexflight.analysis.response.alignment import Alignment, align
-from flexflight.assembly.options import ModeTreatment
-from flexflight.assembly.system import build_system
 from flexflight.cli.common import (
     AircraftArg,
     Altitude,
@@ -26,17 +21,13 @@ from flexflight.cli.common import (
     quantity,
 )
 from flexflight.errors import FlexflightError
-from flexflight.io.aircraft_file import save_aircraft
-from flexflight.model.aircraft import Aircraft
-from flexflight.simulate.inputs import doublet, step
-from flexflight.studies.seed000.mode_cases import (
-    CaseResponse,
-    ModeCase,
-    case_responses,
-    extended_flexible,
-    mode_cases,
-)
-from flexflight.trim import default_controls
+
+if TYPE_CHECKING:
+    from rich.table import Table
+
+    from flexflight.analysis.response.alignment import Alignment
+    from flexflight.model.aircraft import Aircraft
+    from flexflight.studies.seed000.mode_cases import CaseResponse, ModeCase
 
 Threshold = Annotated[float, typer.Option(help="MAC at or above which two modes are the same")]
 PlotPath = Annotated[
@@ -64,6 +55,9 @@ def align_command(
     ] = None,
 ) -> None:
     """Align the modes of mass cases by MAC into a reference sequence (seed 000 Table 1)."""
+    from flexflight.analysis.response.alignment import align
+    from flexflight.io.aircraft_file import save_aircraft
+
     arguments = [reference, *others]
     aircraft = [aircraft_from(name) for name in arguments]
     result = align(aircraft[0], aircraft[1:], threshold=threshold, n_independent=n_independent)
@@ -102,6 +96,9 @@ def _mac_figures(result: Alignment, plot: Path) -> list[str]:
 
 
 def _alignment_table(result: Alignment) -> Table:
+    import numpy as np
+    from rich.table import Table
+
     table = Table("new", "part", *(case.aircraft for case in result.cases))
     for k, name in enumerate(result.names):
         cells = []
@@ -147,6 +144,14 @@ def cases_command(
     plot: PlotPath = None,
 ) -> None:
     """Seed 000 Table 2 mode cases; with --plot, n_z and n_y overlays across the cases."""
+    import numpy as np
+    from rich.table import Table
+
+    from flexflight.assembly.system import build_system
+    from flexflight.simulate.inputs import doublet, step
+    from flexflight.studies.seed000.mode_cases import case_responses, extended_flexible, mode_cases
+    from flexflight.trim import default_controls
+
     ac = aircraft_from(aircraft)
     cases = mode_cases(ac, n_quasi_static=n_quasi_static, include_rigid=rigid)
     if extended:
@@ -195,6 +200,8 @@ def cases_command(
 
 
 def _case_entry(aircraft: Aircraft, case: ModeCase) -> dict[str, Any]:
+    from flexflight.assembly.options import ModeTreatment
+
     by = {
         t: [m for m in aircraft.mode_names if case.selection.treatment(m) is t]
         for t in ModeTreatment
@@ -224,6 +231,8 @@ def _overlay(results: list[CaseResponse], output: str, title: str, stem: Path) -
 
 def _peaks(results: list[CaseResponse], output: str) -> dict[str, object]:
     """Largest deviation of ``output`` from its trim value per case."""
+    import numpy as np
+
     peaks = {}
     for response in results:
         values = response.history.signal(output)

@@ -7,13 +7,11 @@ added quasi-statically one at a time, then dynamically (seed 000 §III.E, Figs 4
 
 from __future__ import annotations
 
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 from rich.console import Console
 
-from flexflight.assembly.options import ModeSelection
-from flexflight.assembly.system import build_system
 from flexflight.cli.common import (
     AircraftArg,
     Altitude,
@@ -38,9 +36,10 @@ from flexflight.cli.log_options import (
     units,
 )
 from flexflight.errors import FlexflightError
-from flexflight.identify.structures.parameterized_model import ManeuverRecord
-from flexflight.report.html import Section, Table, write_report
-from flexflight.studies.seed000.mode_buildup import BuildupResult, mode_buildup
+
+if TYPE_CHECKING:
+    from flexflight.report.html import Section
+    from flexflight.studies.seed000.mode_buildup import BuildupResult
 
 progress_console = Console(stderr=True)
 
@@ -74,6 +73,12 @@ def buildup(
     as_json: Json = False,
 ) -> None:
     """Seed 000's build-up: rigid, then quasi-static, then dynamic modes, one at a time."""
+    from flexflight.assembly.options import ModeSelection
+    from flexflight.assembly.system import build_system
+    from flexflight.identify.structures.parameterized_model import ManeuverRecord
+    from flexflight.report.html import write_report
+    from flexflight.studies.seed000.mode_buildup import mode_buildup
+
     model = aircraft_from(aircraft)
     in_names, out_names = names(inputs, "--input"), names(outputs, "--output")
     mode_names = names(modes, "--modes")
@@ -138,6 +143,8 @@ def _summary(result: BuildupResult) -> dict[str, Any]:
 
 
 def _section(result: BuildupResult, plots: bool) -> Section:
+    from flexflight.report.html import Section, Table
+
     rows = [
         (
             step.label,

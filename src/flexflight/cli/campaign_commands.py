@@ -14,9 +14,6 @@ import typer
 
 from flexflight.cli.common import Json, app, console, emit
 from flexflight.cli.log_options import names
-from flexflight.io.flight_logs import write_netcdf
-from flexflight.studies.seed002.campaign import fly_campaign
-from flexflight.studies.seed002.lateral_model import seed002_campaign, wide_body_lateral
 
 Campaign = Literal["seed002"]
 
@@ -35,6 +32,10 @@ def campaign(
     as_json: Json = False,
 ) -> None:
     """Fly a simulated campaign with known truth and write it as a flight log."""
+    from flexflight.io.flight_logs import write_netcdf
+    from flexflight.studies.seed002.campaign import fly_campaign
+    from flexflight.studies.seed002.lateral_model import seed002_campaign, wide_body_lateral
+
     truth, modes = wide_body_lateral()
     spec = seed002_campaign(
         modes,

@@ -9,20 +9,18 @@ from __future__ import annotations
 import json
 import sys
 from pathlib import Path
-from typing import Annotated, Any, get_args
+from typing import TYPE_CHECKING, Annotated, Any, get_args
 
 import typer
 from rich.console import Console
 
-from flexflight import catalog
-from flexflight.assembly.options import ModeSelection, ModeTreatment
-from flexflight.assembly.system import System, build_system
 from flexflight.errors import FlexflightError
-from flexflight.io.aircraft_file import load_aircraft
-from flexflight.io.units import UnitsError, parse_quantity
-from flexflight.model.aircraft import Aircraft
-from flexflight.trim import TrimCondition, TrimPoint
-from flexflight.trim import trim as trim_system
+
+if TYPE_CHECKING:
+    from flexflight.assembly.options import ModeSelection
+    from flexflight.assembly.system import System
+    from flexflight.model.aircraft import Aircraft
+    from flexflight.trim import TrimCondition, TrimPoint
 
 HELP = """Flight dynamics of flexible aircraft.
 
@@ -31,7 +29,8 @@ Every command takes the aircraft (catalog name or file), --mass-case,
 (dynamic, quasi-static, off or one per mode, comma separated) and --json.
 """
 
-app = typer.Typer(add_completion=False, no_args_is_help=True, help=HELP)
+# plain click help: rich help formatting imports markdown-it and doubles the start-up time
+app = typer.Typer(add_completion=False, no_args_is_help=True, help=HELP, rich_markup_mode=None)
 console = Console()
 error_console = Console(stderr=True)
 
@@ -47,6 +46,9 @@ Json = Annotated[bool, typer.Option("--json", help="machine-readable output")]
 
 
 def aircraft_from(name: str) -> Aircraft:
+    from flexflight import catalog
+    from flexflight.io.aircraft_file import load_aircraft
+
     if name in catalog.names():
         return catalog.load(name)
     path = Path(name)
@@ -58,6 +60,8 @@ def aircraft_from(name: str) -> Aircraft:
 
 
 def mode_selection(aircraft: Aircraft, text: str, frequency_scale: float) -> ModeSelection:
+    from flexflight.assembly.options import ModeSelection, ModeTreatment
+
     parts = [p.strip() for p in text.split(",") if p.strip()]
     if len(parts) == 1:
         return ModeSelection(ModeTreatment.parse(parts[0]), frequency_scale=frequency_scale)
@@ -66,11 +70,16 @@ def mode_selection(aircraft: Aircraft, text: str, frequency_scale: float) -> Mod
 
 
 def system_from(name: str, mass_case: str | None, modes: str, frequency_scale: float) -> System:
+    from flexflight.assembly.system import build_system
+
     aircraft = aircraft_from(name)
     return build_system(aircraft, mass_case, mode_selection(aircraft, modes, frequency_scale))
 
 
 def level_condition(system: System, speed: str | None, altitude: str | None) -> TrimCondition:
+    from flexflight import catalog
+    from flexflight.trim import TrimCondition
+
     default = catalog.REFERENCE_CONDITIONS.get(system.aircraft.name)
     if (speed is None or altitude is None) and default is None:
         raise FlexflightError(
@@ -89,6 +98,8 @@ def trimmed(
     speed: str | None,
     altitude: str | None,
 ) -> tuple[System, TrimPoint]:
+    from flexflight.trim import trim as trim_system
+
     system = system_from(name, mass_case, modes, scale)
     return system, trim_system(system, level_condition(system, speed, altitude))
 
@@ -104,6 +115,8 @@ def choice(option: str, text: str, allowed: Any) -> Any:
 
 def quantity(option: str, text: str, dimension: str) -> float:
     """``text`` in SI; a bad unit is reported against the option that carried it."""
+    from flexflight.io.units import UnitsError, parse_quantity
+
     try:
         return parse_quantity(text, dimension)
     except UnitsError as error:

@@ -8,9 +8,6 @@ from typing import Annotated
 import typer
 
 from flexflight.cli.common import Json, app, console, emit, error_console
-from flexflight.compose.aircraft import compose_all
-from flexflight.io.aircraft_file import save_aircraft
-from flexflight.io.composition_file import load_composition
 
 
 @app.command()
@@ -24,6 +21,10 @@ def compose(
     Every aircraft is composed before any file is written, so a failure
     leaves no partial set; each file is written atomically.
     """
+    from flexflight.compose.aircraft import compose_all
+    from flexflight.io.aircraft_file import save_aircraft
+    from flexflight.io.composition_file import load_composition
+
     spec = load_composition(composition)
     error_console.print(f"composing {spec.name}: {len(spec.structure.mass_cases)} mass cases")
     aircraft = compose_all(spec)

@@ -3,15 +3,10 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
-import numpy as np
 import typer
-from rich.progress import Progress
-from rich.table import Table
 
-from flexflight import catalog
-from flexflight.analysis.stability.flutter import FlutterResult, flutter_sweep
 from flexflight.cli.common import (
     AircraftArg,
     Altitude,
@@ -27,6 +22,11 @@ from flexflight.cli.common import (
     system_from,
 )
 from flexflight.errors import FlexflightError
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from flexflight.analysis.stability.flutter import FlutterResult
 
 #: Sweeps with more points than this show a progress bar on stderr.
 PROGRESS_POINTS = 50
@@ -47,6 +47,8 @@ FixedTrim = Annotated[
 
 def parse_speeds(text: str) -> np.ndarray:
     """``START:STOP:COUNT`` (each speed with an optional unit) → speeds [m/s]."""
+    import numpy as np
+
     parts = text.split(":")
     if len(parts) != 3:
         raise FlexflightError(f"--speeds {text!r}: expected START:STOP:COUNT, e.g. 15:40:251")
@@ -82,6 +84,11 @@ def flutter(
     [m/s], frequency [rad/s] and the label of its branch, rigid-body branches
     included.
     """
+    from rich.progress import Progress
+
+    from flexflight import catalog
+    from flexflight.analysis.stability.flutter import flutter_sweep
+
     system = system_from(aircraft, mass_case, modes, frequency_scale)
     v = parse_speeds(speeds)
     if altitude is not None:
@@ -115,6 +122,8 @@ def flutter(
 
 
 def _print(result: FlutterResult) -> None:
+    from rich.table import Table
+
     trim = "re-trimmed" if result.retrim else "fixed trim"
     console.print(
         f"[bold]{result.aircraft}[/bold] ({result.mass_case}), {result.altitude:.1f} m, "

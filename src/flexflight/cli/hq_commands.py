@@ -8,11 +8,10 @@ nothing.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from flexflight.assembly.system import build_system
 from flexflight.cli.common import (
     AircraftArg,
     Altitude,
@@ -25,11 +24,11 @@ from flexflight.cli.common import (
     level_condition,
 )
 from flexflight.errors import FlexflightError
-from flexflight.linearize.linear_model import LinearModel
-from flexflight.report.html import Section, write_report
-from flexflight.simulate.disturbances import Severity
-from flexflight.trim import TrimCondition
-from flexflight.workflows import hq_evaluation
+
+if TYPE_CHECKING:
+    from flexflight.linearize.linear_model import LinearModel
+    from flexflight.report.html import Section
+    from flexflight.trim import TrimCondition
 
 Variants = Annotated[
     str,
@@ -46,6 +45,9 @@ def linear_models(
     name: str, mass_case: str | None, variants: str, speed: str | None, altitude: str | None
 ) -> tuple[dict[str, LinearModel], str, TrimCondition]:
     """Trimmed linear models of the chosen variants, a title and the level condition."""
+    from flexflight.assembly.system import build_system
+    from flexflight.workflows import hq_evaluation
+
     aircraft = aircraft_from(name)
     condition = level_condition(build_system(aircraft, mass_case), speed, altitude)
     chosen = [v.strip() for v in variants.split(",") if v.strip()]
@@ -55,6 +57,8 @@ def linear_models(
 
 
 def _write(out: Path, title: str, sections: list[Section]) -> None:
+    from flexflight.report.html import write_report
+
     console.print(f"wrote {write_report(out, title, sections)}")
 
 
@@ -70,6 +74,8 @@ def hq(
     out: Out = Path("hq.html"),
 ) -> None:
     """Handling-qualities criteria for each model variant, with level tables and charts."""
+    from flexflight.workflows import hq_evaluation
+
     models, title, _ = linear_models(aircraft, mass_case, variants, speed, altitude)
     sections = hq_evaluation.handling_sections(models, aircraft_class, category)
     _write(out, f"Handling qualities: {title}", sections)
@@ -88,6 +94,9 @@ def ride(
     out: Out = Path("ride.html"),
 ) -> None:
     """ISO 2631-1 ride quality at every station in turbulence, per model variant."""
+    from flexflight.simulate.disturbances import Severity
+    from flexflight.workflows import hq_evaluation
+
     severity: Severity = choice("--turbulence", turbulence, Severity)
     models, title, condition = linear_models(aircraft, mass_case, variants, speed, altitude)
     sections = hq_evaluation.ride_sections(models, condition, severity, duration, seed)
@@ -110,6 +119,8 @@ def track(
     out: Out = Path("track.html"),
 ) -> None:
     """Synthetic pitch/bank tracking task flown by the pilot model, with the coupling detector."""
+    from flexflight.workflows import hq_evaluation
+
     try:
         pitch_c, roll_c = (float(x) for x in crossover.split(","))
     except ValueError as error:

@@ -11,11 +11,9 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
-import numpy as np
 import typer
-from matplotlib.figure import Figure
 
 from flexflight.cli.common import Json, app, console, emit, quantity
 from flexflight.cli.log_options import (
@@ -30,23 +28,20 @@ from flexflight.cli.log_options import (
     units,
 )
 from flexflight.errors import FlexflightError
-from flexflight.identify.data.compatibility import compatibility_check
-from flexflight.identify.frequency_domain.frequency_response import (
-    EstimatedFrequencyResponse,
-    estimate_frequency_response_from_data,
-)
-from flexflight.identify.frequency_domain.state_space_fit import fit_state_space
-from flexflight.identify.frequency_domain.transfer_function import fit_transfer_function
-from flexflight.identify.structures.linear_structure import LinearStructure
-from flexflight.identify.structures.model_structure_file import load_model_structure
-from flexflight.identify.structures.parameterized_model import LinearStructureModel, ManeuverRecord
-from flexflight.identify.time_domain.output_error import estimate_output_error
-from flexflight.identify.time_domain.verification import verify
-from flexflight.model.flight_data import FlightData
-from flexflight.report.html import Section, Table, write_report
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from flexflight.identify.frequency_domain.frequency_response import EstimatedFrequencyResponse
+    from flexflight.identify.structures.linear_structure import LinearStructure
+    from flexflight.identify.structures.parameterized_model import ManeuverRecord
+    from flexflight.model.flight_data import FlightData
+    from flexflight.report.html import Section, Table
 
 
 def _frequencies(text: str) -> np.ndarray:
+    import numpy as np
+
     try:
         low, high, count = text.split(":")
         return np.geomspace(
@@ -81,6 +76,8 @@ def _records(
     data: FlightData, structure: LinearStructure, names: Sequence[str]
 ) -> list[ManeuverRecord]:
     """One record per maneuver (the whole log when none are named)."""
+    from flexflight.identify.structures.parameterized_model import ManeuverRecord
+
     chosen: Sequence[str | None] = list(names) or [None]
     return [
         ManeuverRecord.from_flight_data(data, structure.inputs, structure.outputs, name)
@@ -89,6 +86,8 @@ def _records(
 
 
 def _frf_summary(frf: EstimatedFrequencyResponse) -> dict[str, Any]:
+    import numpy as np
+
     return {
         "frequencies": frf.frequencies.tolist(),
         "pairs": [
@@ -107,6 +106,8 @@ def _frf_summary(frf: EstimatedFrequencyResponse) -> dict[str, Any]:
 
 
 def _parameter_table(names: Sequence[str], values: Any, bounds: Any, percent: Any) -> Table:
+    from flexflight.report.html import Table
+
     rows = [
         (name, f"{values[i]:.5g}", f"{bounds[i]:.3g}", f"{percent[i]:.3g}")
         for i, name in enumerate(names)
@@ -152,6 +153,12 @@ def ident(
     as_json: Json = False,
 ) -> None:
     """Frequency responses, fits, output error and verification from a flight log."""
+    from flexflight.identify.frequency_domain.frequency_response import (
+        estimate_frequency_response_from_data,
+    )
+    from flexflight.identify.structures.model_structure_file import load_model_structure
+    from flexflight.report.html import write_report
+
     in_names, out_names = names(inputs, "--input"), names(outputs, "--output")
     data = read_log(log, in_names + out_names, units(file_units), maneuver or [])
     held_out = names(verify_on, "--verify") if verify_on else []
@@ -203,6 +210,11 @@ def ident(
 
 
 def _frf_section(frf: EstimatedFrequencyResponse, name: str, plots: bool) -> Section:
+    import numpy as np
+    from matplotlib.figure import Figure
+
+    from flexflight.report.html import Section, Table
+
     rows = [
         (f"{y}/{u}", f"{float(np.nanmean(frf.pair_coherence(y, u))):.3f}")
         for y in frf.output_names
@@ -227,6 +239,11 @@ def _transfer_function(
     summary: dict[str, Any],
     plots: bool,
 ) -> Section:
+    from matplotlib.figure import Figure
+
+    from flexflight.identify.frequency_domain.transfer_function import fit_transfer_function
+    from flexflight.report.html import Section
+
     try:
         pair, orders = text.split(":")
         y, u = pair.split("/")
@@ -262,6 +279,11 @@ def _state_space(
     summary: dict[str, Any],
     plots: bool,
 ) -> tuple[LinearStructure, Section]:
+    from matplotlib.figure import Figure
+
+    from flexflight.identify.frequency_domain.state_space_fit import fit_state_space
+    from flexflight.report.html import Section, Table
+
     result = fit_state_space(structure, frf, frequency_ranges=(float(omega[0]), float(omega[-1])))
     summary["state_space"] = result.to_dict()
     figures: list[Figure] = []
@@ -285,6 +307,10 @@ def _state_space(
 def _output_error(
     structure: LinearStructure, data: FlightData, names: Sequence[str], summary: dict[str, Any]
 ) -> tuple[LinearStructure, Section]:
+    from flexflight.identify.structures.parameterized_model import LinearStructureModel
+    from flexflight.identify.time_domain.output_error import estimate_output_error
+    from flexflight.report.html import Section
+
     records = _records(data, structure, names)
     result = estimate_output_error(
         LinearStructureModel(structure), records, free_initial=structure.states
@@ -311,6 +337,12 @@ def _verification(
     summary: dict[str, Any],
     plots: bool,
 ) -> Section:
+    from matplotlib.figure import Figure
+
+    from flexflight.identify.structures.parameterized_model import LinearStructureModel
+    from flexflight.identify.time_domain.verification import verify
+    from flexflight.report.html import Section
+
     records = _records(data, structure, names)
     model = LinearStructureModel(structure)
     result = verify(model, model.start, records)
@@ -328,6 +360,8 @@ def _verification(
 
 
 def _print(summary: dict[str, Any], frf: EstimatedFrequencyResponse) -> None:
+    import numpy as np
+
     for y in frf.output_names:
         for u in frf.input_names:
             console.print(
@@ -365,6 +399,9 @@ def compat(
     as_json: Json = False,
 ) -> None:
     """Kinematic consistency of a log: sensor biases, air-data scale factors, reconstruction."""
+    from flexflight.identify.data.compatibility import compatibility_check
+    from flexflight.report.html import Section, Table, write_report
+
     mapping: dict[str, str] = {}
     for item in names(channels, "--channels"):
         quantity_name, _, channel = item.partition("=")

@@ -17,15 +17,13 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 from functools import partial
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import numpy as np
-
-from flexflight.assembly.system import System
-from flexflight.core.turbulence import one_minus_cosine
 from flexflight.errors import FlexflightError
-from flexflight.io.units import UnitsError, parse_quantity
 from flexflight.simulate import inputs as signals
+
+if TYPE_CHECKING:
+    from flexflight.assembly.system import System
 
 _PATTERN = re.compile(r"^\s*(?P<name>[\w]+)\s*=\s*(?P<kind>[\w]+)\s*\((?P<args>.*)\)\s*$")
 _SWEEP = {
@@ -58,6 +56,11 @@ def parse_input(text: str, system: System, speed: float) -> tuple[str, Callable[
 
     ``speed`` [m/s] is the trim airspeed at which a discrete gust is flown.
     """
+    import numpy as np
+
+    from flexflight.core.turbulence import one_minus_cosine
+    from flexflight.io.units import UnitsError, parse_quantity
+
     match = _PATTERN.match(text)
     if match is None:
         raise FlexflightError(f"--input {text!r}: expected NAME=KIND(key=value,...)")

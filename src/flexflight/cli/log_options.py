@@ -5,15 +5,15 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
-from matplotlib.figure import Figure
 
 from flexflight.errors import FlexflightError
-from flexflight.io.flight_logs import read_csv, read_mat, read_netcdf
-from flexflight.model.flight_data import FlightData, Maneuver
-from flexflight.report.html import Section
+
+if TYPE_CHECKING:
+    from flexflight.model.flight_data import FlightData, Maneuver
+    from flexflight.report.html import Section
 
 LogArg = Annotated[Path, typer.Argument(help="flight log: .csv (column 'time'), .nc or .mat")]
 Units = Annotated[
@@ -54,6 +54,8 @@ def units(text: str | None) -> dict[str, str]:
 
 def maneuvers(items: Sequence[str]) -> tuple[Maneuver, ...]:
     """``NAME=START:END`` items [s] → maneuvers."""
+    from flexflight.model.flight_data import Maneuver
+
     out = []
     for item in items:
         name, sep, span = item.partition("=")
@@ -74,6 +76,9 @@ def read_log(
 ) -> FlightData:
     """The named channels of a log in SI, with the ``--maneuver`` segments attached (without
     them, the maneuvers stored in the file: netCDF logs written by flexflight keep theirs)."""
+    from flexflight.io.flight_logs import read_csv, read_mat, read_netcdf
+    from flexflight.model.flight_data import FlightData
+
     channel_map = {n: n for n in dict.fromkeys(channels)}
     unknown = sorted(set(file_units) - set(channel_map))
     if unknown:
@@ -94,6 +99,8 @@ def read_log(
 
 def save_section_figures(sections: Sequence[Section], stem: Path) -> list[str]:
     """Write every figure of the report sections as ``STEM_<section>_<k>.png/.svg``."""
+    from matplotlib.figure import Figure
+
     from flexflight.report.plots import save_figure
 
     written: list[str] = []

@@ -4,16 +4,10 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
-import numpy as np
 import typer
-from rich.progress import Progress
-from rich.table import Table
 
-from flexflight import catalog
-from flexflight.analysis import modes as modal_analysis
-from flexflight.assembly.system import System
 from flexflight.cli.common import (
     AircraftArg,
     Altitude,
@@ -31,20 +25,20 @@ from flexflight.cli.common import (
     quantity,
     trimmed,
 )
-from flexflight.cli.inputs import parse_input
 from flexflight.errors import FlexflightError
-from flexflight.io.results import load_dataset
-from flexflight.linearize import linearize as linearize_system
-from flexflight.simulate import RK4, disturbances
-from flexflight.simulate import simulate as run_simulation
-from flexflight.simulate.disturbances import Severity, TurbulenceModel
-from flexflight.simulate.simulate import InputSpec
-from flexflight.trim import TrimPoint
+
+if TYPE_CHECKING:
+    from flexflight.assembly.system import System
+    from flexflight.trim import TrimPoint
 
 
 @app.command("catalog")
 def catalog_command(as_json: Json = False) -> None:
     """List the shipped aircraft with their descriptions."""
+    from rich.table import Table
+
+    from flexflight import catalog
+
     entries = [{"name": n, "description": catalog.load(n).description} for n in catalog.names()]
     if as_json:
         emit({"aircraft": entries})
@@ -58,6 +52,8 @@ def catalog_command(as_json: Json = False) -> None:
 @app.command()
 def info(aircraft: AircraftArg, as_json: Json = False) -> None:
     """Mass cases, controls, engines, modes and stations of an aircraft."""
+    from rich.table import Table
+
     ac = aircraft_from(aircraft)
     modes: list[dict[str, Any]] = [
         {"name": m.name, "frequency": m.frequency, "damping": m.damping, "symmetry": m.symmetry}
@@ -91,7 +87,7 @@ def info(aircraft: AircraftArg, as_json: Json = False) -> None:
     console.print(table)
 
 
-PointAction = Callable[[System, TrimPoint, bool], None]
+PointAction = Callable[["System", "TrimPoint", bool], None]
 
 
 def point_command(name: str, help_text: str) -> Callable[[PointAction], PointAction]:
@@ -121,6 +117,8 @@ def point_command(name: str, help_text: str) -> Callable[[PointAction], PointAct
     "trim", "Trim in wings-level flight; prints controls, attitude, thrust and residuals."
 )
 def _trim(system: System, tp: TrimPoint, as_json: bool) -> None:
+    from rich.table import Table
+
     if as_json:
         emit(tp.to_dict())
         return
@@ -133,6 +131,10 @@ def _trim(system: System, tp: TrimPoint, as_json: bool) -> None:
 
 @point_command("linearize", "Linearize at trim: states, inputs, outputs and A, B, C, D.")
 def _linearize(system: System, tp: TrimPoint, as_json: bool) -> None:
+    import numpy as np
+
+    from flexflight.linearize import linearize as linearize_system
+
     lin = linearize_system(system, tp)
     if as_json:
         emit(lin.to_dict())
@@ -145,6 +147,11 @@ def _linearize(system: System, tp: TrimPoint, as_json: bool) -> None:
 
 @point_command("modes", "Eigenvalues at trim with labels, natural frequency and damping.")
 def _modes(system: System, tp: TrimPoint, as_json: bool) -> None:
+    from rich.table import Table
+
+    from flexflight.analysis import modes as modal_analysis
+    from flexflight.linearize import linearize as linearize_system
+
     result = modal_analysis(linearize_system(system, tp))
     if as_json:
         emit(result.to_dict())
@@ -188,6 +195,15 @@ def simulate_command(
     as_json: Json = False,
 ) -> None:
     """Simulate from trim with input signals added to the trim inputs."""
+    import numpy as np
+    from rich.progress import Progress
+
+    from flexflight.cli.inputs import parse_input
+    from flexflight.simulate import RK4, disturbances
+    from flexflight.simulate import simulate as run_simulation
+    from flexflight.simulate.disturbances import Severity, TurbulenceModel
+    from flexflight.simulate.simulate import InputSpec
+
     system, tp = trimmed(aircraft, mass_case, modes, frequency_scale, speed, altitude)
     t_end = quantity("--duration", duration, "time")
     dt = quantity("--step", step, "time")
@@ -239,6 +255,7 @@ def plot(
     out: Annotated[Path, typer.Option(help="figure path without suffix")] = Path("plot"),
 ) -> None:
     """Plot signals of a result file to PNG and SVG."""
+    from flexflight.io.results import load_dataset
     from flexflight.report.figures import dataset_figure
     from flexflight.report.plots import save_figure
 

@@ -3,20 +3,10 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
-import numpy as np
 import typer
-from rich.table import Table
 
-from flexflight.analysis.response.frequency import factorize, frequency_response
-from flexflight.analysis.response.reduction import (
-    compare,
-    derivative_table,
-    residualize,
-    step_response,
-    truncate,
-)
 from flexflight.cli.common import (
     AircraftArg,
     Altitude,
@@ -31,8 +21,11 @@ from flexflight.cli.common import (
     trimmed,
 )
 from flexflight.errors import FlexflightError
-from flexflight.linearize import LinearModel
-from flexflight.linearize import linearize as linearize_system
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from flexflight.linearize import LinearModel
 
 Input = Annotated[
     str | None, typer.Option("--input", help="input name; the first control surface if omitted")
@@ -49,6 +42,8 @@ def _names(text: str) -> list[str]:
 
 def _grid(option: str, text: str) -> np.ndarray:
     """START:STOP:COUNT → COUNT log-spaced values [rad/s]."""
+    import numpy as np
+
     try:
         start, stop, count = text.split(":")
         low, high, n = float(start), float(stop), int(count)
@@ -67,6 +62,8 @@ def _model(
     speed: str | None,
     altitude: str | None,
 ) -> tuple[LinearModel, str]:
+    from flexflight.linearize import linearize as linearize_system
+
     system, tp = trimmed(aircraft, mass_case, modes, scale, speed, altitude)
     condition = f"{tp.condition.speed:.4g} m/s, {tp.condition.altitude:.5g} m"
     return linearize_system(system, tp), f"{system.aircraft.name}, {condition}"
@@ -93,6 +90,11 @@ def freqresp(
     as_json: Json = False,
 ) -> None:
     """Frequency response of outputs to one input at trim, with the factored transfer functions."""
+    import numpy as np
+    from rich.table import Table
+
+    from flexflight.analysis.response.frequency import factorize, frequency_response
+
     model, where = _model(aircraft, mass_case, modes, frequency_scale, speed, altitude)
     name, outputs = _default_input(model, input), _names(output)
     omega = _grid("--frequencies", frequencies)
@@ -157,6 +159,17 @@ def reduce(
     as_json: Json = False,
 ) -> None:
     """Residualize or truncate modes: derivative table and errors against the full model."""
+    import numpy as np
+    from rich.table import Table
+
+    from flexflight.analysis.response.reduction import (
+        compare,
+        derivative_table,
+        residualize,
+        step_response,
+        truncate,
+    )
+
     if residualize_modes is None and truncate_modes is None:
         raise FlexflightError("give --residualize MODES, --truncate MODES or both")
     full, where = _model(aircraft, mass_case, "dynamic", frequency_scale, speed, altitude)

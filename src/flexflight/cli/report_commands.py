@@ -7,7 +7,6 @@ from typing import Annotated
 
 import typer
 
-from flexflight.assembly.system import build_system
 from flexflight.cli.common import (
     AircraftArg,
     Altitude,
@@ -19,8 +18,6 @@ from flexflight.cli.common import (
     error_console,
     level_condition,
 )
-from flexflight.report.html import write_report
-from flexflight.workflows.aircraft_report import aircraft_report
 
 
 @app.command()
@@ -32,6 +29,10 @@ def report(
     out: Annotated[Path, typer.Option(help="HTML file to write")] = Path("report.html"),
 ) -> None:
     """Write an HTML report: trim, modes, eigenvectors, frequency and time responses."""
+    from flexflight.assembly.system import build_system
+    from flexflight.report.html import write_report
+    from flexflight.workflows.aircraft_report import aircraft_report
+
     ac = aircraft_from(aircraft)
     condition = level_condition(build_system(ac, mass_case), speed, altitude)
     sections = aircraft_report(
