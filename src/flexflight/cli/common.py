@@ -124,4 +124,7 @@ def quantity(option: str, text: str, dimension: str) -> float:
 
 
 def emit(data: dict[str, Any]) -> None:
-    sys.stdout.write(json.dumps(data, indent=2) + "\n")
+    """Print ``data`` as strict JSON (the convention of :mod:`flexflight.io.json_values`)."""
+    from flexflight.io.json_values import json_value
+
+    sys.stdout.write(json.dumps(json_value(data), indent=2, allow_nan=False) + "\n")

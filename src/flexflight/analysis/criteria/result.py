@@ -6,9 +6,8 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-import numpy as np
-
 from flexflight.analysis.criteria.levels import WORSE, BoundaryTable, level_text
+from flexflight.io.json_values import json_value
 
 UNCONFIRMED = "boundary not confirmed against the primary document"
 """Text attached to every result and chart whose boundaries are not confirmed."""
@@ -33,10 +32,9 @@ class Quantity:
     description: str = ""
 
     def to_dict(self) -> dict[str, Any]:
-        """``{"value", "unit", "description"}``; non-finite values as text."""
-        finite = np.isfinite(self.value)
+        """``{"value", "unit", "description"}``; a non-finite value as null."""
         return {
-            "value": float(self.value) if finite else str(self.value),
+            "value": json_value(self.value),
             "unit": self.unit,
             "description": self.description,
         }

@@ -29,6 +29,7 @@ from scipy.optimize import linear_sum_assignment
 
 from flexflight.core import modal_assurance
 from flexflight.errors import ModelError
+from flexflight.io.json_values import json_value
 from flexflight.model.aircraft import Aircraft, CoefficientSet, ElasticMode, ElasticModel
 
 FloatArray = NDArray[np.float64]
@@ -294,7 +295,7 @@ class Alignment:
                     "original": case.order[k] + 1,
                     "mode": ac.mode_names[case.order[k]],
                     "sign": case.signs[k],
-                    "mac": None if np.isnan(case.mac[k]) else case.mac[k],
+                    "mac": json_value(case.mac[k]),
                     "frequency": case.frequencies[k],
                 }
             records.append(record)

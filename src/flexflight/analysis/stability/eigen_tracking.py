@@ -51,6 +51,7 @@ from numpy.typing import NDArray
 from flexflight.analysis.stability.modes import modes
 from flexflight.core import modal_assurance
 from flexflight.errors import ModelError
+from flexflight.io.json_values import json_value
 from flexflight.linearize.linear_model import LinearModel
 
 FloatArray = NDArray[np.float64]
@@ -176,9 +177,7 @@ class TrackedSweep:
             "branches": [
                 {
                     "label": label,
-                    "eigenvalues": [
-                        None if np.isnan(v) else [float(v.real), float(v.imag)] for v in row
-                    ],
+                    "eigenvalues": json_value(row),
                 }
                 for label, row in zip(self.labels, self.eigenvalues, strict=True)
             ],

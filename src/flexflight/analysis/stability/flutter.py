@@ -44,6 +44,7 @@ from flexflight.analysis.stability.onset import OnsetType as OnsetType
 from flexflight.analysis.stability.onset import refine_crossing
 from flexflight.assembly.system import OperatingPoint, System, build_system
 from flexflight.errors import ModelError
+from flexflight.io.json_values import json_value
 from flexflight.linearize import LinearModel, linearize_many
 from flexflight.model.aircraft import Aircraft
 from flexflight.trim import TrimCondition, TrimPoint, trim_many
@@ -145,9 +146,7 @@ class FlutterResult:
             "branches": [
                 {
                     "label": label,
-                    "eigenvalues": [
-                        None if np.isnan(v) else [float(v.real), float(v.imag)] for v in row
-                    ],
+                    "eigenvalues": json_value(row),
                 }
                 for label, row in zip(self.labels, self.eigenvalues, strict=True)
             ],
@@ -183,8 +182,8 @@ class FlutterBoundary:
         """JSON-ready dict: ``altitudes``, ``speeds``, ``frequencies`` (null: none), ``modes``."""
         return {
             "altitudes": self.altitudes.tolist(),
-            "speeds": [None if np.isnan(v) else float(v) for v in self.speeds],
-            "frequencies": [None if np.isnan(v) else float(v) for v in self.frequencies],
+            "speeds": json_value(self.speeds),
+            "frequencies": json_value(self.frequencies),
             "modes": list(self.modes),
         }
 
