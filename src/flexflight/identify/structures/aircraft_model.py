@@ -34,6 +34,7 @@ from flexflight.assembly import kernel
 from flexflight.assembly.compiled import compiled_parameters, rk4_compiled
 from flexflight.assembly.parameters import feature_names
 from flexflight.assembly.system import OperatingPoint, System
+from flexflight.core.integrators import rk4
 from flexflight.errors import IdentificationError
 from flexflight.identify.structures.parameterized_model import ManeuverRecord
 from flexflight.model.aircraft import BODY_ROWS, STABILITY_ROWS
@@ -270,13 +271,15 @@ class AircraftModel:
         n_t = record.times.size
         step = record.sample_interval / self.substeps
         starts = record.times[0] + step * np.arange((n_t - 1) * self.substeps)
+        grid = np.append(starts, record.times[-1])
+        commands = self._commands(grid, record, batch)
         if self.compiled:
-            grid = np.append(starts, record.times[-1])
-            states = self._compiled_states(matrices, x0, grid, self._commands(grid, record, batch))
+            states = self._compiled_states(matrices, x0, grid, commands)
+        elif self.input_hold == "linear":
+            middle = self._commands(starts + step / 2, record, batch)
+            states = rk4(system.rhs, grid, x0, commands, midpoint_inputs=middle)
         else:
-            stages = (0.0, 0.5, 1.0) if self.input_hold == "linear" else (0.0, 0.0, 0.0)
-            start, middle, end = (self._commands(starts + c * step, record, batch) for c in stages)
-            states = _rk4_stage_inputs(system, x0, start, middle, end, step)
+            states = rk4(system.rhs, grid, x0, commands)
         states = states[:: self.substeps]
         outputs = system.output(0.0, states, self._commands(record.times, record, batch))
         columns = [self.system.outputs.index(n) for n in self.outputs]
@@ -308,25 +311,3 @@ class AircraftModel:
         commands = np.tile(self.point.input, (times.size, 1))
         commands[:, [self.system.inputs.index(n) for n in self.inputs]] += increments
         return np.broadcast_to(commands[:, None, :], (times.size, batch, commands.shape[1]))
-
-
-def _rk4_stage_inputs(
-    system: System,
-    x0: FloatArray,
-    start: FloatArray,
-    middle: FloatArray,
-    end: FloatArray,
-    step: float,
-) -> FloatArray:
-    """Classical RK4 with the inputs of each step's stages given (n, b, n_u) at its start,
-    middle and end; returns the states (n + 1, b, n_x) at the step boundaries."""
-    states = np.empty((start.shape[0] + 1, *x0.shape))
-    states[0] = x0
-    for k in range(start.shape[0]):
-        x = states[k]
-        k1 = system.rhs(0.0, x, start[k])
-        k2 = system.rhs(0.0, x + (step / 2) * k1, middle[k])
-        k3 = system.rhs(0.0, x + (step / 2) * k2, middle[k])
-        k4 = system.rhs(0.0, x + step * k3, end[k])
-        states[k + 1] = x + (step / 6) * (k1 + 2 * k2 + 2 * k3 + k4)
-    return states
