@@ -31,37 +31,51 @@ at 200 Hz. Seed 000's own flight case (landing configuration, 132 kt IAS at
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
-import scipy.signal
 from numpy.typing import NDArray
-from scipy.optimize import linear_sum_assignment
 
 from flexflight import catalog
-from flexflight.analysis.criteria.ride import psd
 from flexflight.analysis.response.alignment import Alignment, align
 from flexflight.analysis.response.frequency import frequency_response
 from flexflight.assembly.options import ModeSelection
 from flexflight.assembly.system import build_system
-from flexflight.core.turbulence import dryden_psd, turbulence_parameters
+from flexflight.core.turbulence import turbulence_parameters
 from flexflight.io.results import atomic_write
 from flexflight.linearize import linearize
 from flexflight.model.aircraft import Aircraft
 from flexflight.report.alignment_plots import case_overlay, mac_comparison
 from flexflight.report.canvas import new_figure
 from flexflight.report.plots import save_figure
-from flexflight.simulate import RK4, simulate
 from flexflight.simulate.disturbances import turbulence
 from flexflight.simulate.inputs import doublet, step
+from flexflight.studies.regional_jet import (
+    ALTITUDE,
+    CONDITION,
+    ELASTIC_BAND,
+    FINE_GRID,
+    HIGH_PASS,
+    MASS_CASES,
+    METHOD,
+    N_QUASI_STATIC,
+    PEAK_PROMINENCE,
+    PSD_SEGMENT,
+    SEVERITY,
+    SPEED,
+    Spectrum,
+    modal_poles,
+    ringing_rms,
+    spectrum,
+)
 from flexflight.studies.seed000.mode_cases import (
     CaseResponse,
     case_responses,
     extended_flexible,
     mode_cases,
 )
-from flexflight.trim import TrimCondition, trim
+from flexflight.trim import trim
 
 FloatArray = NDArray[np.float64]
 
@@ -69,15 +83,6 @@ DOCS = Path(__file__).resolve().parents[1]
 FIGURES = DOCS / "figures"
 PAGE = DOCS / "regional-jet-analysis.md"
 
-#: The five nominal mass cases, the reference (seed 000's 47 t, medium c.g.) first.
-MASS_CASES = ("reference", "light", "full_payload_half_fuel", "mtow_full_fuel", "aft_cg")
-SPEED = 224.6  # [m/s], the catalog's reference condition (seed 004)
-ALTITUDE = 10_000.0  # [m]
-CONDITION = TrimCondition.level(SPEED, ALTITUDE)
-#: Seed 000 Table 2: 14 modes, the last 6 always quasi-static -> Cases 0-8.
-N_QUASI_STATIC = 6
-METHOD = RK4(0.005, compiled=True)
-SAMPLE_RATE = 1.0 / METHOD.step  # [Hz]
 
 ELEVATOR_STEP = np.radians(-1.0)  # trailing edge up: nose up, as seed 000 Fig. 11
 RUDDER_DOUBLET = np.radians(1.0)  # trailing edge left first
@@ -89,88 +94,6 @@ DOUBLET_RINGING = INPUT_START + 2 * DOUBLET_WIDTH + 0.5
 
 TURBULENCE_DURATION = 120.0  # [s]
 TURBULENCE_SEED = 0
-SEVERITY = "moderate"
-PSD_SEGMENT = 20.0  # [s] Welch segments: 0.05 Hz resolution, 11 averages (50 % overlap)
-ELASTIC_BAND = (1.0, 10.0)  # [Hz]: above the rigid-body modes, below seed 000's cut-off
-HIGH_PASS = 1.5  # [Hz] corner that separates elastic from rigid-body response in the cases
-PEAK_PROMINENCE = 5.0  # a PSD peak must stand a factor 5 above its separating valleys
-PEAK_COUNT = 3
-FINE_GRID = np.arange(0.02, 10.0 + 1e-9, 0.01)  # [Hz] of the linear-model spectra
-
-
-@dataclass(frozen=True)
-class Spectrum:
-    """PSD of n_y at the pilot seat of one model in turbulence.
-
-    Parameters
-    ----------
-    name
-        Model name.
-    frequencies, simulated
-        Welch PSD of the simulated n_y [Hz, 1/Hz].
-    peaks
-        Main elastic peaks of ``simulated`` (:func:`elastic_peaks`).
-    linear
-        ``Σ_i |G(n_y, gust_i)|² Φ_i`` of the linearized model on :data:`FINE_GRID` [1/Hz].
-    linear_peaks
-        Main elastic peaks of ``linear``.
-    rms
-        r.m.s. of the simulated n_y about its mean [-].
-    drift
-        Largest |Δu| [m/s] and |Δh| [m] from trim over the run.
-    """
-
-    name: str
-    frequencies: FloatArray
-    simulated: FloatArray
-    peaks: tuple[tuple[float, float], ...]
-    linear: FloatArray
-    linear_peaks: tuple[tuple[float, float], ...]
-    rms: float
-    drift: tuple[float, float]
-
-
-def elastic_peaks(
-    frequencies: FloatArray, density: FloatArray, band: tuple[float, float] = ELASTIC_BAND
-) -> tuple[tuple[float, float], ...]:
-    """The main peaks of a PSD inside ``band`` [Hz], highest first.
-
-    A peak is a local maximum that stands out by at least a factor
-    :data:`PEAK_PROMINENCE` above the valleys that separate it from any higher
-    peak (prominence on a log scale), so that the ripple of a Welch estimate
-    does not count; at most :data:`PEAK_COUNT` peaks.
-
-    Parameters
-    ----------
-    frequencies, density
-        A one-sided PSD [Hz, unit²/Hz].
-    band
-        Lowest and highest frequency [Hz].
-
-    Returns
-    -------
-    tuple of (float, float)
-        (frequency [Hz], density).
-    """
-    inside = (frequencies >= band[0]) & (frequencies <= band[1])
-    f, log_density = frequencies[inside], np.log10(density[inside])
-    found, _ = scipy.signal.find_peaks(log_density, prominence=np.log10(PEAK_PROMINENCE))
-    top = found[np.argsort(log_density[found])[::-1][:PEAK_COUNT]]
-    return tuple((float(f[i]), float(10 ** log_density[i])) for i in top)
-
-
-def ringing_rms(response: CaseResponse, signal: str, after: float) -> float:
-    """r.m.s. of ``signal`` above :data:`HIGH_PASS` from ``after`` [s] to the end of the run.
-
-    The whole record is high-passed (4th-order Butterworth, zero phase) and
-    the r.m.s. taken once the input has ended, so that the broadband content
-    of the input's edges does not count: what is left is the free elastic
-    oscillation (the rigid-body modes lie below 0.4 Hz).
-    """
-    sos = scipy.signal.butter(4, HIGH_PASS, "highpass", fs=SAMPLE_RATE, output="sos")
-    history = response.history
-    filtered = scipy.signal.sosfiltfilt(sos, history.signal(signal))
-    return float(np.sqrt(np.mean(filtered[history.times >= after] ** 2)))
 
 
 def _hz(omega: float) -> float:
@@ -307,35 +230,6 @@ def cases_section(aligned: Aircraft, lines: list[str]) -> dict[str, list[CaseRes
     return {"elevator": elevator, "rudder": rudder}
 
 
-def spectrum(
-    aircraft: Aircraft, name: str, selection: ModeSelection, gusts: dict[str, FloatArray]
-) -> Spectrum:
-    """Simulate one model in the gust series and take the PSD of n_y at the pilot seat."""
-    system = build_system(aircraft, modes=selection)
-    point = trim(system, CONDITION)
-    history = simulate(system, point, TURBULENCE_DURATION, gusts, method=METHOD)
-    ny = history.signal("ny_pilot")
-    frequencies, density = psd(ny - ny.mean(), SAMPLE_RATE, PSD_SEGMENT)
-    model = linearize(system, point, check=False)
-    omega = 2 * np.pi * FINE_GRID
-    gain = frequency_response(model, list(gusts), "ny_pilot", frequencies=omega).response[0]
-    sigma, scale = turbulence_parameters(ALTITUDE, SEVERITY, "dryden")
-    # one-sided Φ_i(ω) [(m/s)²/(rad/s)] × 2π -> per Hz; the three components are independent
-    gust = dryden_psd(omega, sigma, scale, SPEED).T * 2 * np.pi
-    linear = np.sum(np.abs(gain) ** 2 * gust, axis=0)
-    u, h = history.signal("u"), history.signal("h")
-    return Spectrum(
-        name=name,
-        frequencies=frequencies,
-        simulated=density,
-        peaks=elastic_peaks(frequencies, density),
-        linear=linear,
-        linear_peaks=elastic_peaks(FINE_GRID, linear),
-        rms=float(np.std(ny)),
-        drift=(float(np.max(np.abs(u - u[0]))), float(np.max(np.abs(h - h[0])))),
-    )
-
-
 def _peak_text(peaks: Sequence[tuple[float, float]]) -> str:
     return ", ".join(f"{f:.2f} Hz ({p:.1e})" for f, p in peaks) or "none"
 
@@ -353,7 +247,10 @@ def turbulence_section(aligned: Aircraft, lines: list[str]) -> list[Spectrum]:
         ("Case 8 (8 dynamic, 6 QS)", case8),
         ("Case 8, extended flexible", replace(case8, frequency_scale=0.5)),
     ]
-    spectra = [spectrum(aligned, name, selection, gusts) for name, selection in models]
+    spectra = [
+        spectrum(aligned, name, selection, gusts, TURBULENCE_DURATION)
+        for name, selection in models
+    ]
     fig = new_figure(8.0, 4.8)
     ax = fig.subplots()
     for s, colour in zip(spectra[:3], ("black", "tab:blue", "tab:red"), strict=True):
@@ -401,38 +298,6 @@ def turbulence_section(aligned: Aircraft, lines: list[str]) -> list[Spectrum]:
         )
     lines.append("")
     return spectra
-
-
-def modal_poles(aircraft: Aircraft, scale: float) -> dict[str, complex]:
-    """The aeroelastic pole of each elastic mode (all modes dynamic, frequencies × ``scale``).
-
-    Each mode gets the oscillatory pole (positive imaginary part, above 0.8 Hz)
-    whose eigenvector it dominates, by a one-to-one assignment on the modal
-    participation ``|η_k|² + |η̇_k / λ|²`` (normalized per pole).
-
-    Parameters
-    ----------
-    aircraft
-        The aircraft (aligned).
-    scale
-        Frequency factor (1 flexible, 0.5 extended flexible).
-
-    Returns
-    -------
-    dict
-        Pole [1/s] by mode name.
-    """
-    system = build_system(aircraft, modes=ModeSelection(frequency_scale=scale))
-    model = linearize(system, trim(system, CONDITION), check=False)
-    values, vectors = np.linalg.eig(model.A)
-    keep = values.imag > 2 * np.pi * 0.8
-    values, vectors = values[keep], vectors[:, keep]
-    names = aircraft.mode_names
-    eta = np.abs(vectors[model.states.indices([f"eta_{n}" for n in names])]) ** 2
-    rate = np.abs(vectors[model.states.indices([f"eta_dot_{n}" for n in names])] / values) ** 2
-    share = (eta + rate) / np.sum(eta + rate, axis=0)
-    modes, poles = linear_sum_assignment(share, maximize=True)
-    return {names[i]: complex(values[j]) for i, j in zip(modes, poles, strict=True)}
 
 
 def discussion(

@@ -25,56 +25,37 @@ import numpy as np
 import pytest
 import scipy.signal
 
-from flexflight import catalog
-from flexflight.analysis.criteria.ride import psd
-from flexflight.analysis.response.alignment import Alignment, align
+from flexflight.analysis.response.alignment import Alignment
 from flexflight.assembly.options import ModeSelection
-from flexflight.assembly.system import build_system
-from flexflight.linearize import linearize
 from flexflight.model.aircraft import Aircraft
-from flexflight.simulate.disturbances import turbulence
 from flexflight.simulate.inputs import doublet
+from flexflight.studies.regional_jet import (
+    CONDITION,
+    align_mass_cases,
+    dominant_elastic_peak,
+    linear_pilot_ny_psd,
+    mass_cases,
+)
 from flexflight.studies.seed000.mode_cases import case_responses, mode_cases
-from flexflight.trim import TrimCondition, trim
 
-MASS_CASES = ("reference", "light", "full_payload_half_fuel", "mtow_full_fuel", "aft_cg")
-SPEED, ALTITUDE = 224.6, 10_000.0  # catalog reference condition [m/s, m]
-CONDITION = TrimCondition.level(SPEED, ALTITUDE)
 STEP = 0.005  # [s]
 DURATION = 60.0  # [s] of turbulence
 SEGMENT = 10.0  # [s] Welch segments: 0.1 Hz resolution, 11 averages
-ELASTIC_BAND = (1.0, 10.0)  # [Hz]: above the rigid-body modes (< 0.4 Hz), below the cut-off
 
 
 @pytest.fixture(scope="module")
 def aircraft() -> dict[str, Aircraft]:
-    return {case: catalog.load(f"regional-jet-{case}") for case in MASS_CASES}
+    return mass_cases()
 
 
 @pytest.fixture(scope="module")
 def alignment(aircraft: dict[str, Aircraft]) -> Alignment:
-    return align(aircraft["reference"], [aircraft[c] for c in MASS_CASES[1:]], threshold=0.8)
+    return align_mass_cases(aircraft)
 
 
 def pilot_ny_psd(aircraft: Aircraft, selection: ModeSelection) -> tuple[np.ndarray, np.ndarray]:
     """Welch PSD of n_y at the pilot seat in 60 s of moderate Dryden turbulence (seed 0)."""
-    system = build_system(aircraft, modes=selection)
-    model = linearize(system, trim(system, CONDITION), check=False)
-    gusts = ["gust_u", "gust_v", "gust_w"]
-    sub = model.select(inputs=gusts, outputs=["ny_pilot"])
-    discrete = scipy.signal.cont2discrete((sub.A, sub.B, sub.C, sub.D), STEP, method="zoh")
-    times = np.arange(0.0, DURATION, STEP)
-    series = turbulence(times, SPEED, ALTITUDE, "moderate", "dryden", seed=0)
-    _, ny, _ = scipy.signal.dlsim(
-        (*discrete[:4], STEP), np.column_stack([series[g] for g in gusts])
-    )
-    return psd(ny[:, 0], 1.0 / STEP, SEGMENT)
-
-
-def dominant_elastic_peak(frequencies: np.ndarray, density: np.ndarray) -> float:
-    """Frequency [Hz] of the largest PSD value inside the elastic band."""
-    inside = (frequencies >= ELASTIC_BAND[0]) & (frequencies <= ELASTIC_BAND[1])
-    return float(frequencies[inside][np.argmax(density[inside])])
+    return linear_pilot_ny_psd(aircraft, selection, DURATION, STEP, SEGMENT)
 
 
 @pytest.fixture(scope="module")
