@@ -169,7 +169,9 @@ def trim(
     )
     z = z0.copy()
     z[free] = result.x
-    (tp,) = _trim_points(problem, [condition], z[None, :], [int(result.nfev)], str(result.message))
+    (tp,) = _trim_points(
+        problem, [condition], z[None, :], [int(result.nfev)], str(result.message), tolerance
+    )
     return _checked(tp, tolerance, raise_on_failure, system.aircraft.name)
 
 
@@ -235,7 +237,9 @@ def trim_many(
         z[index], residual[index] = best_z, best_r
         stalled[index[~improved]] = True
         iterations[index] += 1
-    points = _trim_points(problem, conditions, z, list(iterations), "batched Gauss-Newton")
+    points = _trim_points(
+        problem, conditions, z, list(iterations), "batched Gauss-Newton", tolerance
+    )
     return [
         tp
         if tp.converged and not tp.limits_hit
@@ -266,8 +270,10 @@ def _trim_points(
     z: FloatArray,
     iterations: Sequence[int],
     message: str,
+    tolerance: float,
 ) -> list[TrimPoint]:
-    """TrimPoints of solved unknowns ``z`` [k, n_z] (outputs in one batch call)."""
+    """TrimPoints of solved unknowns ``z`` [k, n_z] (outputs in one batch call), converged
+    when every residual is below ``tolerance`` (the judgement of :func:`_checked`)."""
     system = problem.system
     rows = _Rows.of(conditions)
     residual = _residuals(problem, z, rows).real
@@ -287,7 +293,7 @@ def _trim_points(
                 point=OperatingPoint(x[i], u[i]),
                 variables=dict(zip(problem.names, map(float, z[i]), strict=True)),
                 residuals=dict(zip(problem.equations, map(float, residual[i]), strict=True)),
-                converged=bool(np.max(np.abs(residual[i]), initial=0.0) < RESIDUAL_TOLERANCE),
+                converged=bool(np.max(np.abs(residual[i]), initial=0.0) < tolerance),
                 iterations=int(iterations[i]),
                 limits_hit=limits,
                 message=message,

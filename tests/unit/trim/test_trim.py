@@ -100,3 +100,24 @@ def test_trim_many_falls_back_and_reports_failures(aircraft):
     assert [tp.converged for tp in points] == [False, True]
     with pytest.raises(TrimError, match="equation"):
         trim_many(system, conditions)
+
+
+def test_trim_many_judges_convergence_at_the_tolerance_given_like_trim(system):
+    """A tolerance below the round-off floor of the residuals: neither path may report
+    convergence, and both raise when asked to."""
+    from flexflight.trim import trim_many
+
+    condition = TrimCondition.level(120.0, 1000.0)
+    tiny = 1e-18
+    single = trim(system, condition, tolerance=tiny, raise_on_failure=False)
+    (batch,) = trim_many(system, [condition], tolerance=tiny, raise_on_failure=False)
+    assert single.max_residual > tiny and batch.max_residual > tiny
+    assert single.converged is False
+    assert batch.converged is False
+    with pytest.raises(TrimError, match=r"tolerance 1\.0e-18"):
+        trim(system, condition, tolerance=tiny)
+    with pytest.raises(TrimError, match=r"tolerance 1\.0e-18"):
+        trim_many(system, [condition], tolerance=tiny)
+    # a looser tolerance than the default is met by the batch solver itself
+    (loose,) = trim_many(system, [condition], tolerance=1e-6)
+    assert loose.converged and loose.message == "batched Gauss-Newton"
