@@ -47,6 +47,11 @@ class SchemaError(FlexflightError, ValueError):
         super().__init__(f"{where}: field '{field}': got {shown}; expected {expected}")
 
 
+class FlightEnvelopeError(FlexflightError, ValueError):
+    """A state lies where the model is undefined: altitude outside the standard atmosphere or
+    airspeed near zero; the message names the time (when known) and the state."""
+
+
 class TrimError(FlexflightError, RuntimeError):
     """A trim could not be found; the message names the unmet equation and any limit hit."""
 

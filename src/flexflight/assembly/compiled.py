@@ -29,7 +29,15 @@ from typing import Any, NamedTuple, TypeVar
 import numpy as np
 from numpy.typing import NDArray
 
-from flexflight.assembly.kernel import N_GUST, N_RIGID
+from flexflight.assembly.kernel import (
+    INSIDE,
+    LOW_AIRSPEED,
+    MIN_AIRSPEED,
+    N_GUST,
+    N_RIGID,
+    OUTSIDE_ATMOSPHERE,
+    envelope_error,
+)
 from flexflight.assembly.parameters import LEADING_FEATURES, Parameters
 from flexflight.assembly.system import System
 from flexflight.core.atmosphere import (
@@ -57,10 +65,6 @@ _LAYER_BASE = isa(np.array(_LAYER_ALTITUDE))
 _LAYER_TEMPERATURE = tuple(float(t) for t in _LAYER_BASE.temperature)
 _LAYER_PRESSURE = tuple(float(p) for p in _LAYER_BASE.pressure)
 _N_LEADING = len(LEADING_FEATURES)
-_ALTITUDE_MESSAGE = (
-    f"altitude outside the standard atmosphere range [{MIN_ALTITUDE}, {MAX_ALTITUDE}] m "
-    "(geopotential)"
-)
 
 _KERNELS: list[str] = []
 _prange = range  # numba.prange once compiled
@@ -367,12 +371,12 @@ def _derivative_one(
     out: FloatArray,
     work: FloatArray,
     iwork: IntArray,
-) -> bool:
+) -> int:
     """State derivative of one state ``x`` [n_x] at input ``u`` [n_u] into ``out``.
 
     ``work`` and ``iwork`` are scratch arrays of :func:`_workspace_sizes`.
-    Returns False (``out`` then undefined) when the altitude is outside the
-    standard atmosphere.
+    Returns the envelope status of :func:`flexflight.assembly.kernel.envelope_status`:
+    INSIDE, or (``out`` then undefined) OUTSIDE_ATMOSPHERE or LOW_AIRSPEED.
     """
     n_rows, n_features = p.matrix.shape
     n_c = p.n_controls
@@ -417,11 +421,13 @@ def _derivative_one(
     air_y = vv - (c01 * wind[0] + c11 * wind[1] + c21 * wind[2] + u[gust + 1])
     air_z = vw - (c02 * wind[0] + c12 * wind[1] + c22 * wind[2] + u[gust + 2])
     speed = math.sqrt(air_x**2 + air_y**2 + air_z**2)
-    alpha = math.atan(air_z / air_x)
-    beta = math.asin(air_y / speed)
     density, sound, inside = _atmosphere(-x[12])
     if not inside:
-        return False
+        return OUTSIDE_ATMOSPHERE
+    if not speed >= MIN_AIRSPEED:
+        return LOW_AIRSPEED
+    alpha = math.atan2(air_z, air_x)
+    beta = math.atan2(air_y, math.sqrt(air_x * air_x + air_z * air_z))
     mach = speed / sound
     qbar_s = 0.5 * density * speed**2 * p.area
     scale = qbar_s * p.force_length
@@ -448,7 +454,7 @@ def _derivative_one(
     features[0] = 1.0
     features[1] = alpha
     features[2] = beta
-    features[3] = alpha - math.atan(vw / vu)
+    features[3] = math.atan2(vu * air_z - vw * air_x, vu * air_x + vw * air_z)  # α − α_kin
     features[6] = wp * inv_speed
     features[7] = wq * inv_speed
     features[8] = wr * inv_speed
@@ -557,22 +563,26 @@ def _derivative_one(
         out[N_RIGID + n_d + i] = (
             modal_force - 2 * p.zeta[m] * p.omega[m] * eta_dot - p.omega[m] ** 2 * eta
         )
-    return True
+    return INSIDE
 
 
 @_kernel
-def _derivative_batch(p: CompiledParameters, x: FloatArray, u: FloatArray, out: FloatArray) -> int:
+def _derivative_batch(
+    p: CompiledParameters, x: FloatArray, u: FloatArray, out: FloatArray
+) -> tuple[int, int]:
     """Derivatives of states ``x`` [k, n_x] at inputs ``u`` [k, n_u] into ``out``.
 
-    Returns the index of the first element outside the atmosphere, or -1.
+    Returns the index and envelope status of the first element outside the
+    envelope, or (-1, INSIDE).
     """
     n_float, n_int = _workspace_sizes(p)
     work = np.empty(n_float)
     iwork = np.empty(n_int, dtype=np.int64)
     for j in range(x.shape[0]):
-        if not _derivative_one(p, x[j], u[j], out[j], work, iwork):
-            return j
-    return -1
+        status = _derivative_one(p, x[j], u[j], out[j], work, iwork)
+        if status != INSIDE:
+            return j, status
+    return -1, INSIDE
 
 
 @_kernel
@@ -583,15 +593,19 @@ def _rk4_batch(
     commands: FloatArray,
     states: FloatArray,
     failed: IntArray,
+    failed_time: FloatArray,
+    failed_state: FloatArray,
     linear: bool,
 ) -> None:
     """Classical RK4 of every run over ``times``, inputs held over each step or (``linear``)
     interpolated linearly to the stage times (mid-step mean, end-of-step sample).
 
     Runs are independent and integrated in parallel; ``states`` [n_t, k, n_x]
-    receives the trajectories and ``failed[j]`` the step at which run ``j``
-    left the atmosphere (its later states NaN), or -1. The arithmetic is that
-    of :func:`flexflight.core.integrators.rk4_step`.
+    receives the trajectories. A run whose stage state leaves the envelope stops
+    (its later states NaN): ``failed[j]`` [k] receives its envelope status (INSIDE
+    for a run that completed), ``failed_time[j]`` and ``failed_state[j]`` [k, n_x]
+    the stage time and state. The arithmetic is that of
+    :func:`flexflight.core.integrators.rk4_step`.
     """
     n_t = times.size
     n_runs, n_x = x0.shape
@@ -599,16 +613,13 @@ def _rk4_batch(
     for j in _prange(n_runs):
         work = np.empty(n_float)
         iwork = np.empty(n_int, dtype=np.int64)
-        k1 = np.empty(n_x)
-        k2 = np.empty(n_x)
-        k3 = np.empty(n_x)
-        k4 = np.empty(n_x)
+        slopes = np.empty((4, n_x))  # k1 ... k4
         stage = np.empty(n_x)
         n_u = commands.shape[2]
         u_mid = np.empty(n_u)
         u_end = np.empty(n_u)
         states[0, j, :] = x0[j]
-        failed[j] = -1
+        failed[j] = INSIDE
         for n in range(n_t - 1):
             dt = times[n + 1] - times[n]
             half = dt / 2
@@ -617,23 +628,26 @@ def _rk4_batch(
             for i in range(n_u):
                 u_end[i] = commands[n + 1, j, i] if linear else u[i]
                 u_mid[i] = 0.5 * (u[i] + u_end[i])
-            ok = _derivative_one(p, x, u, k1, work, iwork)
-            for i in range(n_x):
-                stage[i] = x[i] + half * k1[i]
-            ok = ok and _derivative_one(p, stage, u_mid, k2, work, iwork)
-            for i in range(n_x):
-                stage[i] = x[i] + half * k2[i]
-            ok = ok and _derivative_one(p, stage, u_mid, k3, work, iwork)
-            for i in range(n_x):
-                stage[i] = x[i] + dt * k3[i]
-            ok = ok and _derivative_one(p, stage, u_end, k4, work, iwork)
-            if not ok:
-                failed[j] = n
+            status = INSIDE
+            for s in range(4):
+                offset = 0.0 if s == 0 else (half if s < 3 else dt)
+                for i in range(n_x):
+                    stage[i] = x[i] if s == 0 else x[i] + offset * slopes[s - 1, i]
+                u_stage = u if s == 0 else (u_mid if s < 3 else u_end)
+                status = _derivative_one(p, stage, u_stage, slopes[s], work, iwork)
+                if status != INSIDE:
+                    failed[j] = status
+                    failed_time[j] = times[n] + offset
+                    failed_state[j, :] = stage
+                    break
+            if status != INSIDE:
                 states[n + 1 :, j, :] = math.nan
                 break
             sixth = dt / 6
             for i in range(n_x):
-                states[n + 1, j, i] = x[i] + sixth * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i])
+                states[n + 1, j, i] = x[i] + sixth * (
+                    slopes[0, i] + 2 * slopes[1, i] + 2 * slopes[2, i] + slopes[3, i]
+                )
 
 
 def _checked(p: CompiledParameters, x: object, u: object) -> tuple[FloatArray, FloatArray]:
@@ -676,8 +690,9 @@ def derivative_compiled(p: CompiledParameters, x: object, u: object) -> FloatArr
     ------
     ModelError
         If numba is missing, or for complex or mis-sized arrays.
-    ValueError
-        If an altitude is outside the standard atmosphere (as ``isa``).
+    FlightEnvelopeError
+        If a state's altitude is outside the standard atmosphere or its airspeed is
+        near zero (as the numpy kernel).
     """
     _compile()
     x_array, u_array = _checked(p, x, u)
@@ -686,9 +701,9 @@ def derivative_compiled(p: CompiledParameters, x: object, u: object) -> FloatArr
             f"expected x [k, n_x] and u [k, n_u], got {x_array.shape}, {u_array.shape}"
         )
     out = np.empty_like(x_array)
-    bad = _derivative_batch(p, x_array, u_array, out)
+    bad, status = _derivative_batch(p, x_array, u_array, out)
     if bad >= 0:
-        raise ValueError(f"{_ALTITUDE_MESSAGE}: element {bad}, altitude {-x_array[bad, 12]!r} m")
+        raise envelope_error(status, f"batch element {bad}", x_array[bad])
     return out
 
 
@@ -728,8 +743,9 @@ def rk4_compiled(
     ------
     ModelError
         If numba is missing, or for complex or mis-sized arrays.
-    ValueError
-        If a run leaves the standard atmosphere's altitude range.
+    FlightEnvelopeError
+        If a run leaves the standard atmosphere's altitude range or its airspeed
+        falls near zero; the message names the first such run, the time and the state.
     """
     _compile()
     t = np.ascontiguousarray(times, dtype=np.float64)
@@ -741,11 +757,16 @@ def rk4_compiled(
         )
     states = np.empty((t.size, *x_array.shape))
     failed = np.empty(x_array.shape[0], dtype=np.int64)
-    _rk4_batch(p, t, x_array, u_array, states, failed, bool(linear_inputs))
-    runs = np.flatnonzero(failed >= 0)
+    failed_time = np.empty(x_array.shape[0])
+    failed_state = np.empty_like(x_array)
+    _rk4_batch(
+        p, t, x_array, u_array, states, failed, failed_time, failed_state, bool(linear_inputs)
+    )
+    runs = np.flatnonzero(failed != INSIDE)
     if runs.size:
         run = int(runs[0])
-        raise ValueError(f"{_ALTITUDE_MESSAGE}: run {run} at t = {t[failed[run]]!r} s")
+        where = f"run {run} at t = {failed_time[run]:.9g} s"
+        raise envelope_error(int(failed[run]), where, failed_state[run])
     return states
 
 

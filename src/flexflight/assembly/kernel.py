@@ -31,18 +31,24 @@ import numpy as np
 from numpy.typing import NDArray
 
 from flexflight.assembly.parameters import Parameters
-from flexflight.core.atmosphere import G0, RHO0, isa
+from flexflight.core.atmosphere import G0, MAX_ALTITUDE, MIN_ALTITUDE, RHO0, isa
 from flexflight.core.interpolation import multilinear
 from flexflight.core.rigid_body import (
     angular_acceleration,
     cross,
     translational_acceleration,
 )
+from flexflight.core.rotations import _atan2 as atan2
 from flexflight.core.rotations import body_to_earth, quaternion_rate
+from flexflight.errors import FlightEnvelopeError
 
 Array = NDArray[Any]
 N_RIGID = 13
 N_GUST = 3
+MIN_AIRSPEED = 1e-3
+"""Airspeed [m/s] below which α, β and the rates over V are undefined: evaluation stops."""
+# envelope status of a state (also returned by the compiled kernel)
+INSIDE, OUTSIDE_ATMOSPHERE, LOW_AIRSPEED = 0, 1, 2
 
 
 class AirData(NamedTuple):
@@ -51,7 +57,7 @@ class AirData(NamedTuple):
     speed: Array  # true airspeed [m/s]
     alpha: Array  # [rad]
     beta: Array  # [rad]
-    alpha_gust: Array  # α − α_kinematic [rad]
+    alpha_gust: Array  # α − α_kinematic, wrapped to (-π, π] [rad]
     mach: Array
     qbar: Array  # [Pa]
     density: Array  # [kg/m³]
@@ -95,26 +101,84 @@ def split_state(x: Array, p: Parameters) -> tuple[Array, Array, Array, Array, Ar
     )
 
 
-def air_data(
-    velocity_b: Array, c_eb: Array, altitude: Array, gust_b: Array, p: Parameters
-) -> AirData:
-    """Airspeed, angles, Mach and dynamic pressure with steady wind and gusts."""
+def air_velocity(velocity_b: Array, c_eb: Array, gust_b: Array, p: Parameters) -> Array:
+    """Air-relative velocity [..., 3] in body axes with steady wind and gusts [m/s]."""
     wind_b = np.einsum("...ji,j->...i", c_eb, p.wind_e) + gust_b
-    air = velocity_b - wind_b
-    speed = np.sqrt(air[..., 0] ** 2 + air[..., 1] ** 2 + air[..., 2] ** 2)
-    alpha = np.arctan(air[..., 2] / air[..., 0])
-    alpha_kinematic = np.arctan(velocity_b[..., 2] / velocity_b[..., 0])
+    air: Array = velocity_b - wind_b
+    return air
+
+
+def airspeed(air: Array) -> Array:
+    """True airspeed [m/s] of air velocities [..., 3] (complex-step safe)."""
+    speed: Array = np.sqrt(air[..., 0] ** 2 + air[..., 1] ** 2 + air[..., 2] ** 2)
+    return speed
+
+
+def air_data(air: Array, speed: Array, velocity_b: Array, altitude: Array) -> AirData:
+    """Angles, Mach and dynamic pressure of the air velocity ``air`` [..., 3] and its
+    ``speed`` (:func:`air_velocity`, :func:`airspeed`) at geopotential ``altitude`` [m].
+
+    α = atan2(w, u) and β = atan2(v, √(u² + w²)) are right in every quadrant (equal to
+    asin(v/V) for V > 0); α_gust is the angle from the inertial to the air velocity in the
+    x-z plane, wrapped to (-π, π]. All complex-step safe (:func:`atan2`).
+    """
+    u, v, w = air[..., 0], air[..., 1], air[..., 2]
+    ku, kw = velocity_b[..., 0], velocity_b[..., 2]
     atmosphere = isa(altitude)
     return AirData(
         speed=speed,
-        alpha=alpha,
-        beta=np.arcsin(air[..., 1] / speed),
-        alpha_gust=alpha - alpha_kinematic,
+        alpha=atan2(w, u),
+        beta=atan2(v, np.sqrt(u * u + w * w)),
+        alpha_gust=atan2(ku * w - kw * u, ku * u + kw * w),
         mach=speed / atmosphere.speed_of_sound,
         qbar=0.5 * atmosphere.density * speed**2,
         density=atmosphere.density,
         air_velocity_b=air,
     )
+
+
+def envelope_status(altitude: Array, speed: Array) -> NDArray[np.int_]:
+    """INSIDE, OUTSIDE_ATMOSPHERE (altitude [m] outside [MIN_ALTITUDE, MAX_ALTITUDE] or NaN)
+    or LOW_AIRSPEED (airspeed [m/s] below MIN_AIRSPEED or NaN) per element, from real parts."""
+    h, v = np.real(altitude), np.real(speed)
+    return np.where(
+        (h >= MIN_ALTITUDE) & (h <= MAX_ALTITUDE),
+        np.where(v >= MIN_AIRSPEED, INSIDE, LOW_AIRSPEED),
+        OUTSIDE_ATMOSPHERE,
+    )
+
+
+def envelope_error(status: int, where: str, state: Array) -> FlightEnvelopeError:
+    """The one-line error of ``state`` [n_x] with envelope ``status``, found at ``where``
+    (e.g. ``"run 0 at t = 1.5 s"``)."""
+    x = np.real(np.asarray(state))
+    if status == OUTSIDE_ATMOSPHERE:
+        reason = (
+            f"altitude {-float(x[12]):.6g} m is outside the standard atmosphere range "
+            f"[{MIN_ALTITUDE}, {MAX_ALTITUDE}] m (geopotential)"
+        )
+    else:
+        reason = (
+            f"airspeed below {MIN_AIRSPEED} m/s, where angle of attack and sideslip are undefined"
+        )
+    values = ", ".join(f"{float(value):.6g}" for value in x)
+    return FlightEnvelopeError(
+        f"{where}: {reason}; state (u, v, w, p, q, r, q0, q1, q2, q3, x_n, y_e, z_d, "
+        f"eta..., eta_dot...) = [{values}]"
+    )
+
+
+def _require_envelope(x: Array, speed: Array, t: float | None) -> None:
+    """Raise :func:`envelope_error` for the first element of ``x`` outside the envelope."""
+    status = envelope_status(-x[..., 12], speed)
+    if not np.any(status):
+        return
+    index = tuple(int(i) for i in np.argwhere(status)[0])
+    where = " at ".join(
+        ([f"batch element {index[0] if len(index) == 1 else index}"] if index else [])
+        + ([f"t = {t:.9g} s"] if t is not None else [])
+    )
+    raise envelope_error(int(status[index]), where or "state", x[index])
 
 
 def features(air: AirData, omega_b: Array, controls: Array, eta: Array, eta_dot: Array) -> Array:
@@ -205,15 +269,25 @@ def _stability_to_body(forces: Array, moments: Array, alpha: Array) -> tuple[Arr
     return body_forces, body_moments
 
 
-def evaluate(x: Array, u: Array, p: Parameters) -> Evaluation:
-    """Evaluate the flexible aircraft at states ``x`` [..., n_x] and inputs ``u`` [..., n_u]."""
+def evaluate(x: Array, u: Array, p: Parameters, t: float | None = None) -> Evaluation:
+    """Evaluate the flexible aircraft at states ``x`` [..., n_x] and inputs ``u`` [..., n_u].
+
+    Raises
+    ------
+    FlightEnvelopeError
+        If a state's altitude is outside the standard atmosphere or its airspeed is below
+        :data:`MIN_AIRSPEED`; the message names the time ``t`` [s] (when given) and the state.
+    """
     velocity_b, omega_b, quat, position_e, eta_d, eta_dot_d = split_state(x, p)
     n_c, n_e = p.n_controls, p.n_engines
     controls = u[..., :n_c]
     throttle = u[..., n_c : n_c + n_e]
     gust_b = u[..., n_c + n_e : n_c + n_e + N_GUST]
     c_eb = body_to_earth(quat)
-    air = air_data(velocity_b, c_eb, -position_e[..., 2], gust_b, p)
+    air_b = air_velocity(velocity_b, c_eb, gust_b, p)
+    speed = airspeed(air_b)
+    _require_envelope(x, speed, t)
+    air = air_data(air_b, speed, velocity_b, -position_e[..., 2])
     gravity_b = G0 * c_eb[..., 2, :]
 
     batch = x.shape[:-1]

@@ -19,6 +19,7 @@ from flexflight.assembly.options import ModeSelection, ModeTreatment
 from flexflight.assembly.parameters import Parameters, active_modes, build_parameters
 from flexflight.core.atmosphere import G0
 from flexflight.core.rigid_body import cross
+from flexflight.core.rotations import _atan2 as atan2
 from flexflight.core.rotations import euler_rates, euler_to_quaternion, quaternion_to_euler
 from flexflight.errors import ModelError
 from flexflight.model.aircraft import Aircraft
@@ -135,12 +136,12 @@ class System:
 
     def rhs(self, t: float, x: Array, u: Array) -> Array:
         """State derivative dx/dt [..., n_x] (SI)."""
-        derivative: Array = kernel.evaluate(x, u, self.params).derivative
+        derivative: Array = kernel.evaluate(x, u, self.params, t).derivative
         return derivative
 
     def output(self, t: float, x: Array, u: Array) -> Array:
         """Output vector [..., n_y] in the order of :attr:`outputs`."""
-        return _outputs(kernel.evaluate(x, u, self.params), x, self.params)
+        return _outputs(kernel.evaluate(x, u, self.params, t), x, self.params)
 
     def chart_from_state(self, x: Array) -> Array:
         """Euler chart [..., n_x - 1] of full states: quaternion → (φ, θ, ψ), z_d → h."""
@@ -264,7 +265,8 @@ def _outputs(ev: kernel.Evaluation, x: Array, p: Parameters) -> Array:
     velocity_b, omega_b = x[..., 0:3], x[..., 3:6]
     phi, theta, psi = quaternion_to_euler(x[..., 6:10])
     position_rate = ev.derivative[..., 10:13]
-    speed_inertial = np.sqrt(np.sum(velocity_b * velocity_b, axis=-1))
+    # γ = asin(-ż / V) for V > 0, finite at V = 0 and complex-step safe
+    horizontal_speed = np.sqrt(position_rate[..., 0] ** 2 + position_rate[..., 1] ** 2)
     specific_force = ev.force_b / p.mass
     load_factor = specific_force / G0 * np.array([1.0, 1.0, -1.0])
     columns = [
@@ -276,7 +278,7 @@ def _outputs(ev: kernel.Evaluation, x: Array, p: Parameters) -> Array:
         phi,
         theta,
         psi,
-        np.arcsin(-position_rate[..., 2] / speed_inertial),
+        atan2(-position_rate[..., 2], horizontal_speed),
         -x[..., 12],
         velocity_b[..., 0],
         velocity_b[..., 1],

@@ -15,7 +15,7 @@ from flexflight.assembly.options import ModeSelection
 from flexflight.assembly.parameters import LEADING_FEATURES
 from flexflight.assembly.system import System, build_system
 from flexflight.core.integrators import rk4
-from flexflight.errors import ModelError
+from flexflight.errors import FlexflightError, FlightEnvelopeError, ModelError
 from flexflight.model.aircraft import (
     BODY_ROWS,
     STABILITY_ROWS,
@@ -247,14 +247,18 @@ def test_altitude_outside_the_atmosphere_raises() -> None:
     x, u = _random_states(system, 4, seed=0)
     x, u = x[:2], u[:2]
     x[1, 12] = -40000.0
-    with pytest.raises(ValueError, match="element 1"):
+    with pytest.raises(FlightEnvelopeError, match="element 1: altitude 40000 m is outside"):
         compiled.derivative_compiled(p, x, u)
     x[:, 6:10] = (1.0, 0.0, 0.0, 0.0)
     x[:, 12] = (-1000.0, -31990.0)
     x[:, 2] = -50.0  # climbing at 50 m/s
     times = np.arange(0.0, 1.0, 0.01)
-    with pytest.raises(ValueError, match="run 1 at t = "):
-        compiled.rk4_compiled(p, times, x, np.broadcast_to(u, (times.size, *u.shape)))
+    commands = np.broadcast_to(u, (times.size, *u.shape))
+    with pytest.raises(FlightEnvelopeError, match=r"run 1 at t = 0\.2.* s: altitude 320") as info:
+        compiled.rk4_compiled(p, times, x, commands)
+    assert isinstance(info.value, FlexflightError) and "\n" not in str(info.value)
+    with pytest.raises(FlightEnvelopeError, match=r"element 1 at t = 0\.2.* s: altitude 320"):
+        rk4(system.rhs, times, x, commands)  # the numpy path stops at the same stage
 
 
 def test_rejects_complex_and_mis_sized_arrays() -> None:
@@ -273,3 +277,53 @@ def test_missing_numba_gives_a_clear_error(monkeypatch: pytest.MonkeyPatch) -> N
     monkeypatch.setitem(sys.modules, "numba", None)
     with pytest.raises(ModelError, match=r"pip install flexflight\[fast\]"):
         compiled._compile.__wrapped__()
+
+
+@pytest.mark.parametrize("name", SYSTEMS)
+def test_derivative_equals_numpy_kernel_in_every_quadrant(name: str) -> None:
+    """Tail-first and sideslipping air velocities, gusts that turn the air velocity into
+    another quadrant than the inertial one: the same α, β, α_gust on both paths."""
+    system = SYSTEMS[name]
+    x, u = _random_states(system, 60, seed=7)
+    x[:, 0] *= np.where(np.arange(60) % 2, -1.0, 1.0)  # half of them tail first
+    x[:6, 2] = 0.0
+    u[:6, -3:] = [[100, 0, 0], [0, 0, -30], [0, 25, 0], [-100, 1, 0], [0, 0, 9], [0, 0, 0]]
+    expected = kernel.evaluate(x, u, system.params).derivative
+    assert np.all(np.isfinite(expected))
+    got = compiled.derivative_compiled(compiled.compiled_parameters(system.params), x, u)
+    np.testing.assert_allclose(got, expected, rtol=1e-12, atol=1e-12)
+
+
+def _gust_to_standstill(system: System) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Two glides; from t = 0.1 s run 1 meets a gust equal to its own velocity (airspeed 0)."""
+    times = np.arange(0.0, 0.5, 0.01)
+    x0 = np.zeros((2, len(system.states)))
+    x0[:, 0], x0[:, 2], x0[:, 6], x0[:, 12] = 60.0, 3.0, 1.0, -1000.0
+    u = np.zeros((times.size, 2, len(system.inputs)))
+    free = rk4(system.rhs, times, x0, u)
+    gust = len(system.aircraft.controls) + len(system.aircraft.engines)
+    u[10:, 1, gust : gust + 3] = free[10, 1, 0:3]
+    return times, x0, u
+
+
+def test_airspeed_near_zero_stops_both_paths_with_the_time_and_the_state() -> None:
+    system = SYSTEMS["rigid-glider"]
+    times, x0, u = _gust_to_standstill(system)
+    with pytest.raises(FlightEnvelopeError) as reference:
+        rk4(system.rhs, times, x0, u)
+    with pytest.raises(FlightEnvelopeError) as info:
+        compiled.compiled_rk4(system, times, x0, u)
+    for error in (reference.value, info.value):
+        message = str(error)
+        assert isinstance(error, FlexflightError) and "\n" not in message
+        assert "t = 0.1 s" in message and "airspeed" in message
+    assert "run 1" in str(info.value) and "element 1" in str(reference.value)
+    # the same state is named (compiled equals numpy to round-off: compare the numbers)
+    state = [float(v) for v in str(info.value).rsplit("[", 1)[1].rstrip("]").split(",")]
+    expected = [float(v) for v in str(reference.value).rsplit("[", 1)[1].rstrip("]").split(",")]
+    np.testing.assert_allclose(state, expected, rtol=1e-5, atol=1e-9)
+    p = compiled.compiled_parameters(system.params)
+    x = x0.copy()
+    x[1, 0:3] = 0.0
+    with pytest.raises(FlightEnvelopeError, match=r"element 1.*airspeed"):
+        compiled.derivative_compiled(p, x, u[0])

@@ -147,3 +147,100 @@ def _point(system, x):
     from flexflight.assembly.system import OperatingPoint
 
     return OperatingPoint(x, system.input_vector({"throttle_main": 0.3}))
+
+
+# air velocities (u, v, w) [m/s] in every quadrant of (u, w), on the axes and with sideslip
+AIR_VELOCITIES = np.array(
+    [
+        [60.0, 0.0, 5.0],
+        [60.0, 4.0, -5.0],
+        [-60.0, 3.0, 5.0],
+        [-60.0, -2.0, -5.0],
+        [-60.0, 0.0, 0.0],  # tail first, on the negative u axis
+        [0.0, 1.0, 30.0],  # u = 0: straight down through the wing
+        [0.0, -1.0, -30.0],
+        [0.5, 20.0, 0.0],  # nearly pure sideslip (at u = w = 0, α and its rate are undefined)
+        [5.0, -40.0, 0.1],
+    ]
+)
+
+
+def _air_state(system, velocity):
+    """Level attitude at 1000 m, body velocity ``velocity`` (still air: the air velocity)."""
+    x = np.zeros((len(velocity), len(system.states)))
+    x[:, 0:3] = velocity
+    x[:, 6] = 1.0
+    x[:, 12] = -1000.0
+    return x
+
+
+def test_aerodynamic_angles_are_right_in_every_quadrant(aircraft):
+    system = build_system(aircraft, modes=ModeSelection.rigid())
+    x = _air_state(system, AIR_VELOCITIES)
+    u_, v_, w_ = AIR_VELOCITIES.T
+    y = system.output(0.0, x, np.zeros((len(x), len(system.inputs))))
+    alpha, beta = y[:, system.outputs.index("alpha")], y[:, system.outputs.index("beta")]
+    assert np.all(np.isfinite(y))
+    np.testing.assert_allclose(alpha, np.arctan2(w_, u_), rtol=0, atol=1e-15)
+    speed = np.sqrt(u_**2 + v_**2 + w_**2)
+    np.testing.assert_allclose(beta, np.arcsin(v_ / speed), rtol=0, atol=1e-14)
+    np.testing.assert_allclose(np.cos(beta) * np.cos(alpha) * speed, u_, atol=1e-12)
+    np.testing.assert_allclose(np.cos(beta) * np.sin(alpha) * speed, w_, atol=1e-12)
+
+
+@pytest.mark.parametrize("velocity", AIR_VELOCITIES[[0, 1, 2, 3, 5, 6]].tolist())
+def test_complex_step_derivative_of_the_angles_equals_finite_differences(aircraft, velocity):
+    """The linearization differentiates α, β and γ by complex step: exact in every quadrant
+    (off the negative u axis, where α jumps from π to -π)."""
+    from flexflight.core.jacobian import central_difference, complex_step
+
+    system = build_system(aircraft, modes=ModeSelection.rigid())
+    names = [system.outputs.index(n) for n in ("alpha", "beta", "gamma")]
+    base = _air_state(system, np.array([velocity]))[0]
+    base[6:10] = [np.cos(0.2), 0.05, np.sin(0.2), 0.0]  # pitched and rolled: γ ≠ α
+
+    def angles(v):
+        x = np.tile(base.astype(v.dtype), (v.shape[0], 1))
+        x[:, 0:3] = v
+        return system.output(0.0, x, np.zeros((v.shape[0], len(system.inputs))))[:, names]
+
+    exact = complex_step(angles, np.asarray(velocity))
+    reference = central_difference(angles, np.asarray(velocity), 1e-7)
+    assert np.all(np.isfinite(exact))
+    np.testing.assert_allclose(exact, reference, rtol=1e-6, atol=1e-8)
+
+
+def test_flight_path_angle_at_zero_inertial_speed_is_finite(aircraft):
+    """Hovering into a 30 m/s headwind: air data are fine, the inertial velocity is zero.
+
+    (Without α̇, β̇ derivatives: their terms use the gradient of the kinematic angles.)"""
+    from flexflight.model.aircraft import AeroModel, CoefficientSet
+
+    c = aircraft.aero.coefficients
+    matrix = c.matrix.copy()
+    matrix[:, [c.features.index("alpha_dot"), c.features.index("beta_dot")]] = 0.0
+    aero = AeroModel(aircraft.aero.axes, CoefficientSet(c.rows, c.features, matrix, c.unknown))
+    system = build_system(
+        replace(aircraft, aero=aero), modes=ModeSelection.rigid(), wind_e=np.array([-30.0, 0, 0])
+    )
+    assert not system.params.has_implicit_rates
+    x = _air_state(system, np.zeros((1, 3)))
+    y = system.output(0.0, x, np.zeros((1, len(system.inputs))))[0]
+    assert y[system.outputs.index("speed")] == pytest.approx(30.0)
+    assert np.all(np.isfinite(y))
+    assert y[system.outputs.index("gamma")] == 0.0
+
+
+@pytest.mark.parametrize("speed", [0.0, 1e-4])
+def test_airspeed_near_zero_stops_with_the_time_and_the_state(aircraft, speed):
+    from flexflight.errors import FlexflightError, FlightEnvelopeError
+
+    system = build_system(aircraft, modes=ModeSelection.rigid())
+    x = _air_state(system, np.array([[60.0, 0.0, 5.0], [speed, 0.0, 0.0]]))
+    u = np.zeros((2, len(system.inputs)))
+    with pytest.raises(FlightEnvelopeError) as info:
+        system.rhs(1.25, x, u)
+    message = str(info.value)
+    assert isinstance(info.value, FlexflightError) and "\n" not in message
+    assert "t = 1.25 s" in message and "element 1" in message and "airspeed" in message
+    assert f"[{speed:.6g}, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, -1000]" in message
