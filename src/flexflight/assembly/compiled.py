@@ -6,10 +6,10 @@ so that numba compiles them to machine code; the numpy kernel stays the
 reference and the tests hold the two equal to round-off.
 
 Numba is the optional dependency ``fast`` and is imported on first use, not
-when this module is imported. The functions marked ``@_kernel`` are plain
-Python until :func:`_compile` replaces them in this module's namespace by
-``numba.njit(cache=True, error_model="numpy")`` dispatchers (fastmath off, so
-IEEE semantics are kept; division by zero gives inf/NaN as in numpy).
+when this module is imported. The functions marked ``@_kernel`` stay plain
+Python here; :func:`_compiled` builds their ``numba.njit(cache=True,
+error_model="numpy")`` dispatchers once, in a namespace of their own (fastmath
+off, so IEEE semantics are kept; division by zero gives inf/NaN as in numpy).
 
 Differences from the numpy path, all at round-off level: sums run in a fixed
 scalar order instead of BLAS order, the quasi-static modes are solved by an
@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import functools
 import math
+import types
 from collections.abc import Callable
 from typing import Any, NamedTuple, TypeVar
 
@@ -66,8 +67,8 @@ _LAYER_TEMPERATURE = tuple(float(t) for t in _LAYER_BASE.temperature)
 _LAYER_PRESSURE = tuple(float(p) for p in _LAYER_BASE.pressure)
 _N_LEADING = len(LEADING_FEATURES)
 
-_KERNELS: list[str] = []
-_prange = range  # numba.prange once compiled
+_KERNELS: list[Callable[..., Any]] = []
+_prange = range  # numba.prange in the namespace of the compiled kernels
 
 
 class CompiledParameters(NamedTuple):
@@ -195,29 +196,40 @@ def compiled_parameters(p: Parameters) -> CompiledParameters:
 
 
 def _kernel(function: _F) -> _F:
-    """Mark ``function`` for compilation by :func:`_compile`."""
-    _KERNELS.append(function.__name__)
+    """Mark ``function`` for compilation by :func:`_compiled`."""
+    _KERNELS.append(function)
     return function
 
 
 @functools.cache
-def _compile() -> None:
-    """Import numba and replace every ``@_kernel`` function by its dispatcher.
+def _compiled() -> types.SimpleNamespace:
+    """Import numba and compile every ``@_kernel`` function; their dispatchers by name.
 
-    Callees are looked up in this module's namespace when a caller is first
-    compiled, so the compiled callers call the compiled callees.
+    Each kernel is rebuilt from its code on a copy of this module's globals in
+    which the kernels are their dispatchers and ``_prange`` is ``numba.prange``.
+    Numba looks callees up there when a caller is first compiled, so compiled
+    callers call compiled callees; this module's namespace is left as it is.
     """
     try:
         import numba
     except ImportError as error:
         raise ModelError("numba is not installed; pip install flexflight[fast]") from error
-    namespace = globals()
+    namespace = dict(globals())
     namespace["_prange"] = numba.prange
-    for name in _KERNELS:
-        parallel = name == "_rk4_batch"
-        namespace[name] = numba.njit(cache=True, error_model="numpy", parallel=parallel)(
-            namespace[name]
+    for function in _KERNELS:
+        rebuilt = types.FunctionType(
+            function.__code__,
+            namespace,
+            function.__name__,
+            function.__defaults__,
+            function.__closure__,
         )
+        rebuilt.__qualname__ = function.__qualname__
+        parallel = function.__name__ == "_rk4_batch"
+        namespace[function.__name__] = numba.njit(
+            cache=True, error_model="numpy", parallel=parallel
+        )(rebuilt)
+    return types.SimpleNamespace(**{f.__name__: namespace[f.__name__] for f in _KERNELS})
 
 
 @_kernel
@@ -694,14 +706,14 @@ def derivative_compiled(p: CompiledParameters, x: object, u: object) -> FloatArr
         If a state's altitude is outside the standard atmosphere or its airspeed is
         near zero (as the numpy kernel).
     """
-    _compile()
+    kernels = _compiled()
     x_array, u_array = _checked(p, x, u)
     if x_array.ndim != 2 or u_array.shape != (x_array.shape[0], u_array.shape[-1]):
         raise ModelError(
             f"expected x [k, n_x] and u [k, n_u], got {x_array.shape}, {u_array.shape}"
         )
     out = np.empty_like(x_array)
-    bad, status = _derivative_batch(p, x_array, u_array, out)
+    bad, status = kernels._derivative_batch(p, x_array, u_array, out)
     if bad >= 0:
         raise envelope_error(status, f"batch element {bad}", x_array[bad])
     return out
@@ -747,7 +759,7 @@ def rk4_compiled(
         If a run leaves the standard atmosphere's altitude range or its airspeed
         falls near zero; the message names the first such run, the time and the state.
     """
-    _compile()
+    kernels = _compiled()
     t = np.ascontiguousarray(times, dtype=np.float64)
     x_array, u_array = _checked(p, x0, commands)
     if t.ndim != 1 or x_array.ndim != 2 or u_array.shape[:2] != (t.size, x_array.shape[0]):
@@ -759,7 +771,7 @@ def rk4_compiled(
     failed = np.empty(x_array.shape[0], dtype=np.int64)
     failed_time = np.empty(x_array.shape[0])
     failed_state = np.empty_like(x_array)
-    _rk4_batch(
+    kernels._rk4_batch(
         p, t, x_array, u_array, states, failed, failed_time, failed_state, bool(linear_inputs)
     )
     runs = np.flatnonzero(failed != INSIDE)

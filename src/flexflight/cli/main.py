@@ -8,6 +8,7 @@ from typing import Annotated
 
 import numpy as np
 import typer
+from rich.markup import escape
 from rich.progress import Progress
 from rich.table import Table
 
@@ -275,8 +276,8 @@ def main() -> None:
     """Entry point with clean error messages instead of tracebacks."""
     try:
         app()
-    except FlexflightError as error:
-        error_console.print(f"[red]error:[/red] {error}")
+    except FlexflightError as error:  # one line: the message unwrapped, not read as markup
+        error_console.print(f"[red]error:[/red] {escape(str(error))}", soft_wrap=True)
         raise SystemExit(2) from error
 
 

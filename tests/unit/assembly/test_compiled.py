@@ -276,7 +276,7 @@ def test_rejects_complex_and_mis_sized_arrays() -> None:
 def test_missing_numba_gives_a_clear_error(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setitem(sys.modules, "numba", None)
     with pytest.raises(ModelError, match=r"pip install flexflight\[fast\]"):
-        compiled._compile.__wrapped__()
+        compiled._compiled.__wrapped__()
 
 
 @pytest.mark.parametrize("name", SYSTEMS)
@@ -327,3 +327,39 @@ def test_airspeed_near_zero_stops_both_paths_with_the_time_and_the_state() -> No
     x[1, 0:3] = 0.0
     with pytest.raises(FlightEnvelopeError, match=r"element 1.*airspeed"):
         compiled.derivative_compiled(p, x, u[0])
+
+
+def test_compiling_does_not_change_the_module_namespace() -> None:
+    """Importing and compiling leave compiled.py's globals as they were (fresh interpreter:
+    the kernels of this process may be compiled already)."""
+    import subprocess
+    import textwrap
+
+    script = textwrap.dedent(
+        """
+        import numpy as np
+        from flexflight import catalog
+        from flexflight.assembly import compiled, kernel
+        from flexflight.assembly.system import build_system
+
+        before = dict(vars(compiled))
+        system = build_system(catalog.load("mAEWing1"))
+        x = np.zeros((2, len(system.states)))
+        x[:, 0], x[:, 6], x[:, 12] = (23.0, 25.0), 1.0, -300.0
+        u = np.zeros((2, len(system.inputs)))
+        p = compiled.compiled_parameters(system.params)
+        got = compiled.derivative_compiled(p, x, u)
+        np.testing.assert_allclose(got, kernel.evaluate(x, u, system.params).derivative,
+                                   rtol=1e-12, atol=1e-12)
+        compiled.rk4_compiled(p, np.arange(0.0, 0.1, 0.01), x, np.zeros((10, *u.shape)))
+        after = vars(compiled)
+        changed = sorted(k for k in before.keys() | after.keys()
+                         if k not in before or k not in after or after[k] is not before[k])
+        print(changed)
+        """
+    )
+    result = subprocess.run(
+        [sys.executable, "-c", script], capture_output=True, text=True, timeout=300, check=False
+    )
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.strip() == "[]"

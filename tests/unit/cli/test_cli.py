@@ -141,3 +141,25 @@ def test_ride_of_an_aircraft_without_lateral_controls(tmp_path):
     refused = run("track", "waszak-schmidt", "--out", str(tmp_path / "track.html"))
     assert refused.exit_code != 0 and "aileron" in str(refused.exception)
     assert not (tmp_path / "track.html").exists()
+
+
+def test_leaving_the_atmosphere_is_one_error_line_and_exit_status_2(monkeypatch, capsys):
+    """A nose-down step from just above the atmosphere's floor: the run stops with a
+    FlightEnvelopeError that main() prints as one line (no traceback, no wrapping)."""
+    import sys
+
+    from flexflight.cli.main import main
+
+    argv = ["flexflight", "simulate", "mAEWing1", "--altitude=-609.9m", "--duration", "1s"]
+    argv += ["--input", "midboard=step(amplitude=3deg,start=0.1s)", "--json"]
+    monkeypatch.setattr(sys, "argv", argv)
+    with pytest.raises(SystemExit) as info:
+        main()
+    assert info.value.code == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    lines = captured.err.splitlines()
+    assert len(lines) == 1, captured.err
+    assert lines[0].startswith("error: batch element 0 at t = ")
+    assert "altitude -610" in lines[0] and "outside the standard atmosphere" in lines[0]
+    assert "state (u, v, w" in lines[0] and lines[0].endswith("]")
