@@ -136,8 +136,8 @@ def _linearize(system: System, tp: TrimPoint, as_json: bool) -> None:
         return
     console.print(f"states: {list(lin.states.names)}\ninputs: {list(lin.inputs.names)}")
     console.print(f"{len(lin.outputs)} outputs; Jacobian check {lin.diagnostics}")
-    np.set_printoptions(precision=4, suppress=True, linewidth=160)
-    console.print(f"A =\n{lin.A}")
+    with np.printoptions(precision=4, suppress=True, linewidth=160):
+        console.print(f"A =\n{lin.A}")
 
 
 @point_command("modes", "Eigenvalues at trim with labels, natural frequency and damping.")

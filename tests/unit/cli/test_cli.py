@@ -1,6 +1,7 @@
 """The command line: JSON contracts, non-SI input, errors without partial files."""
 
 import json
+import re
 
 import numpy as np
 import pytest
@@ -163,3 +164,15 @@ def test_leaving_the_atmosphere_is_one_error_line_and_exit_status_2(monkeypatch,
     assert lines[0].startswith("error: batch element 0 at t = ")
     assert "altitude -610" in lines[0] and "outside the standard atmosphere" in lines[0]
     assert "state (u, v, w" in lines[0] and lines[0].endswith("]")
+
+
+def test_linearize_leaves_the_callers_numpy_print_options_alone():
+    before = np.get_printoptions()
+    result = run("linearize", "mAEWing1")
+    assert result.exit_code == 0, result.output
+    assert "A =" in result.stdout
+    assert np.get_printoptions() == before
+    # the matrix itself is still printed with 4 decimals, small entries suppressed
+    matrix = result.stdout.split("A =", 1)[1]
+    decimals = [len(n.split(".")[1]) for n in re.findall(r"-?\d+\.\d*", matrix)]
+    assert decimals and max(decimals) <= 4 and "e-" not in matrix
