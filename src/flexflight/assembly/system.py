@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from flexflight.assembly import kernel
 from flexflight.assembly.options import ModeSelection, ModeTreatment
@@ -72,6 +72,14 @@ DOWN_POSITION: SignalSpec = ("z_d", "m", "down position")
 ALTITUDE: SignalSpec = ("h", "m", "altitude")
 
 
+def read_only(value: ArrayLike) -> FloatArray:
+    """A read-only copy of ``value``, float (complex stays complex), for frozen results."""
+    array = np.asarray(value)
+    copy: FloatArray = array.astype(np.result_type(array.dtype, np.float64), copy=True)
+    copy.setflags(write=False)
+    return copy
+
+
 @dataclass(frozen=True)
 class OperatingPoint:
     """A state and input of a system (e.g. a trim point).
@@ -79,9 +87,9 @@ class OperatingPoint:
     Parameters
     ----------
     state
-        Full state vector [n_x] (quaternion attitude).
+        Full state vector [n_x] (quaternion attitude); kept as a read-only copy.
     input
-        Input vector [n_u].
+        Input vector [n_u]; kept as a read-only copy.
     time
         Time [s].
     """
@@ -89,6 +97,10 @@ class OperatingPoint:
     state: FloatArray
     input: FloatArray
     time: float = 0.0
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "state", read_only(self.state))
+        object.__setattr__(self, "input", read_only(self.input))
 
 
 @dataclass(frozen=True)

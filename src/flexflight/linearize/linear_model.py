@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from flexflight.assembly.system import OperatingPoint
+from flexflight.assembly.system import OperatingPoint, read_only
 from flexflight.errors import ModelError
 from flexflight.model.signals import Signal, SignalSet
 
@@ -23,7 +23,7 @@ class LinearModel:
     Parameters
     ----------
     A, B, C, D
-        System matrices.
+        System matrices (kept as read-only copies).
     states, inputs, outputs
         Named signals of x, u and y.
     point
@@ -44,6 +44,8 @@ class LinearModel:
     diagnostics: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
+        for name in ("A", "B", "C", "D"):
+            object.__setattr__(self, name, read_only(getattr(self, name)))
         n, m, p = len(self.states), len(self.inputs), len(self.outputs)
         for name, matrix, shape in (
             ("A", self.A, (n, n)),

@@ -11,8 +11,9 @@ eq. 3.6-5 rate-of-climb constraint).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, fields, replace
+from types import MappingProxyType
 from typing import Any
 
 import numpy as np
@@ -42,9 +43,10 @@ class TrimPoint:
     condition
         The requested condition.
     point
-        The operating point (full state and inputs).
+        The operating point (full state and inputs, read-only arrays).
     variables
-        Solved unknowns by name [SI].
+        Solved unknowns by name [SI] (a read-only mapping, as are ``residuals`` and
+        ``outputs``).
     residuals
         Equilibrium residuals by equation name [SI].
     converged
@@ -55,17 +57,28 @@ class TrimPoint:
         Unknowns that ended on a limit, as ``"name at max 0.35"``.
     message
         Solver message.
+    outputs
+        System outputs at the point by name [SI].
     """
 
     condition: TrimCondition
     point: OperatingPoint
-    variables: dict[str, float]
-    residuals: dict[str, float]
+    variables: Mapping[str, float]
+    residuals: Mapping[str, float]
     converged: bool
     iterations: int
     limits_hit: tuple[str, ...] = ()
     message: str = ""
-    outputs: dict[str, float] = field(default_factory=dict)
+    outputs: Mapping[str, float] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        for name in _MAPPINGS:
+            object.__setattr__(self, name, MappingProxyType(dict(getattr(self, name))))
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        """Pickle and copy through the constructor (the read-only mappings as dicts)."""
+        values = [getattr(self, f.name) for f in fields(self)]
+        return (TrimPoint, tuple(dict(v) if isinstance(v, MappingProxyType) else v for v in values))
 
     @property
     def max_residual(self) -> float:
@@ -83,14 +96,17 @@ class TrimPoint:
                 "turn_rate": self.condition.turn_rate,
                 "load_factor": self.condition.load_factor,
             },
-            "variables": self.variables,
-            "residuals": self.residuals,
+            "variables": dict(self.variables),
+            "residuals": dict(self.residuals),
             "max_residual": self.max_residual,
             "converged": self.converged,
             "iterations": self.iterations,
             "limits_hit": list(self.limits_hit),
             "message": self.message,
         }
+
+
+_MAPPINGS = ("variables", "residuals", "outputs")
 
 
 @dataclass(frozen=True)

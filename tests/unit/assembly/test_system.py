@@ -244,3 +244,22 @@ def test_airspeed_near_zero_stops_with_the_time_and_the_state(aircraft, speed):
     assert isinstance(info.value, FlexflightError) and "\n" not in message
     assert "t = 1.25 s" in message and "element 1" in message and "airspeed" in message
     assert f"[{speed:.6g}, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, -1000]" in message
+
+
+def test_operating_point_holds_read_only_copies(aircraft):
+    import pickle
+
+    from flexflight.assembly.system import OperatingPoint
+
+    system = build_system(aircraft)
+    x, u = level_state(system), system.input_vector({"throttle_main": 0.3})
+    point = OperatingPoint(x, u)
+    x[0], u[0] = 0.0, 1.0  # the caller's arrays stay the caller's
+    assert point.state[0] == pytest.approx(120.0 * np.cos(0.05)) and point.input[0] == 0.0
+    for other in (point, replace(point, time=2.0)):
+        for array in (other.state, other.input):
+            with pytest.raises(ValueError, match="read-only"):
+                array[0] = 0.0
+    copied = pickle.loads(pickle.dumps(point))
+    np.testing.assert_array_equal(copied.state, point.state)
+    assert copied.time == point.time

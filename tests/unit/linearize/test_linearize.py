@@ -114,3 +114,25 @@ def test_linearize_many_without_outputs_keeps_a_and_b(trimmed):
     (bare,) = linearize_many(system, [tp], outputs=False)
     assert np.array_equal(full.A, bare.A) and np.array_equal(full.B, bare.B)
     assert bare.C.shape == (0, len(system.chart_states)) and len(bare.outputs) == 0
+
+
+def test_linear_model_matrices_are_read_only_copies(trimmed):
+    import pickle
+    from dataclasses import replace
+
+    system, tp = trimmed
+    lin = linearize(system, tp, check=False)
+    for name in "ABCD":
+        with pytest.raises(ValueError, match="read-only"):
+            getattr(lin, name)[0, 0] = 1.0
+    with pytest.raises(ValueError, match="read-only"):
+        lin.point.state[0] = 1.0
+    given = np.array(lin.A)
+    own = replace(lin, A=given)
+    given[0, 0] += 1.0  # the model keeps its own copy
+    assert own.A[0, 0] == lin.A[0, 0] and not own.A.flags.writeable
+    derived = lin.select(states=["u", "w", "q", "theta"])
+    assert not any(getattr(derived, n).flags.writeable for n in "ABCD")
+    copied = pickle.loads(pickle.dumps(lin))
+    np.testing.assert_array_equal(copied.A, lin.A)
+    assert copied.states == lin.states and copied.diagnostics == lin.diagnostics

@@ -121,3 +121,26 @@ def test_trim_many_judges_convergence_at_the_tolerance_given_like_trim(system):
     # a looser tolerance than the default is met by the batch solver itself
     (loose,) = trim_many(system, [condition], tolerance=1e-6)
     assert loose.converged and loose.message == "batched Gauss-Newton"
+
+
+def test_trim_point_is_read_only_and_survives_replace_and_pickle(system):
+    import json
+    import pickle
+    from dataclasses import replace
+
+    tp = trim(system, TrimCondition.level(120.0, 1000.0))
+    for mapping in (tp.variables, tp.residuals, tp.outputs):
+        with pytest.raises(TypeError):
+            mapping["alpha"] = 0.0  # type: ignore[index]
+    for array in (tp.point.state, tp.point.input):
+        with pytest.raises(ValueError, match="read-only"):
+            array[0] = 0.0
+    for other in (replace(tp, converged=False), pickle.loads(pickle.dumps(tp))):
+        assert dict(other.variables) == dict(tp.variables)
+        assert dict(other.outputs) == dict(tp.outputs)
+        np.testing.assert_array_equal(other.point.state, tp.point.state)
+        with pytest.raises(TypeError):
+            other.variables["alpha"] = 0.0  # type: ignore[index]
+    with pytest.raises(ValueError, match="read-only"):
+        replace(tp, converged=False).point.state[0] = 0.0
+    assert json.loads(json.dumps(tp.to_dict()))["variables"] == dict(tp.variables)
