@@ -141,8 +141,8 @@ def _linearize(system: System, tp: TrimPoint, as_json: bool) -> None:
         return
     console.print(f"states: {list(lin.states.names)}\ninputs: {list(lin.inputs.names)}")
     console.print(f"{len(lin.outputs)} outputs; Jacobian check {lin.diagnostics}")
-    np.set_printoptions(precision=4, suppress=True, linewidth=160)
-    console.print(f"A =\n{lin.A}")
+    with np.printoptions(precision=4, suppress=True, linewidth=160):
+        console.print(f"A =\n{lin.A}")
 
 
 @point_command("modes", "Eigenvalues at trim with labels, natural frequency and damping.")
@@ -287,10 +287,12 @@ register_commands()
 
 def main() -> None:
     """Entry point with clean error messages instead of tracebacks."""
+    from rich.markup import escape
+
     try:
         app()
-    except FlexflightError as error:
-        error_console.print(f"[red]error:[/red] {error}")
+    except FlexflightError as error:  # one line: the message unwrapped, not read as markup
+        error_console.print(f"[red]error:[/red] {escape(str(error))}", soft_wrap=True)
         raise SystemExit(2) from error
 
 

@@ -11,8 +11,9 @@ eq. 3.6-5 rate-of-climb constraint).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, fields, replace
+from types import MappingProxyType
 from typing import Any
 
 import numpy as np
@@ -42,9 +43,10 @@ class TrimPoint:
     condition
         The requested condition.
     point
-        The operating point (full state and inputs).
+        The operating point (full state and inputs, read-only arrays).
     variables
-        Solved unknowns by name [SI].
+        Solved unknowns by name [SI] (a read-only mapping, as are ``residuals`` and
+        ``outputs``).
     residuals
         Equilibrium residuals by equation name [SI].
     converged
@@ -55,17 +57,28 @@ class TrimPoint:
         Unknowns that ended on a limit, as ``"name at max 0.35"``.
     message
         Solver message.
+    outputs
+        System outputs at the point by name [SI].
     """
 
     condition: TrimCondition
     point: OperatingPoint
-    variables: dict[str, float]
-    residuals: dict[str, float]
+    variables: Mapping[str, float]
+    residuals: Mapping[str, float]
     converged: bool
     iterations: int
     limits_hit: tuple[str, ...] = ()
     message: str = ""
-    outputs: dict[str, float] = field(default_factory=dict)
+    outputs: Mapping[str, float] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        for name in _MAPPINGS:
+            object.__setattr__(self, name, MappingProxyType(dict(getattr(self, name))))
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        """Pickle and copy through the constructor (the read-only mappings as dicts)."""
+        values = [getattr(self, f.name) for f in fields(self)]
+        return (TrimPoint, tuple(dict(v) if isinstance(v, MappingProxyType) else v for v in values))
 
     @property
     def max_residual(self) -> float:
@@ -83,14 +96,17 @@ class TrimPoint:
                 "turn_rate": self.condition.turn_rate,
                 "load_factor": self.condition.load_factor,
             },
-            "variables": self.variables,
-            "residuals": self.residuals,
+            "variables": dict(self.variables),
+            "residuals": dict(self.residuals),
             "max_residual": self.max_residual,
             "converged": self.converged,
             "iterations": self.iterations,
             "limits_hit": list(self.limits_hit),
             "message": self.message,
         }
+
+
+_MAPPINGS = ("variables", "residuals", "outputs")
 
 
 @dataclass(frozen=True)
@@ -169,7 +185,9 @@ def trim(
     )
     z = z0.copy()
     z[free] = result.x
-    (tp,) = _trim_points(problem, [condition], z[None, :], [int(result.nfev)], str(result.message))
+    (tp,) = _trim_points(
+        problem, [condition], z[None, :], [int(result.nfev)], str(result.message), tolerance
+    )
     return _checked(tp, tolerance, raise_on_failure, system.aircraft.name)
 
 
@@ -235,7 +253,9 @@ def trim_many(
         z[index], residual[index] = best_z, best_r
         stalled[index[~improved]] = True
         iterations[index] += 1
-    points = _trim_points(problem, conditions, z, list(iterations), "batched Gauss-Newton")
+    points = _trim_points(
+        problem, conditions, z, list(iterations), "batched Gauss-Newton", tolerance
+    )
     return [
         tp
         if tp.converged and not tp.limits_hit
@@ -266,8 +286,10 @@ def _trim_points(
     z: FloatArray,
     iterations: Sequence[int],
     message: str,
+    tolerance: float,
 ) -> list[TrimPoint]:
-    """TrimPoints of solved unknowns ``z`` [k, n_z] (outputs in one batch call)."""
+    """TrimPoints of solved unknowns ``z`` [k, n_z] (outputs in one batch call), converged
+    when every residual is below ``tolerance`` (the judgement of :func:`_checked`)."""
     system = problem.system
     rows = _Rows.of(conditions)
     residual = _residuals(problem, z, rows).real
@@ -287,7 +309,7 @@ def _trim_points(
                 point=OperatingPoint(x[i], u[i]),
                 variables=dict(zip(problem.names, map(float, z[i]), strict=True)),
                 residuals=dict(zip(problem.equations, map(float, residual[i]), strict=True)),
-                converged=bool(np.max(np.abs(residual[i]), initial=0.0) < RESIDUAL_TOLERANCE),
+                converged=bool(np.max(np.abs(residual[i]), initial=0.0) < tolerance),
                 iterations=int(iterations[i]),
                 limits_hit=limits,
                 message=message,
