@@ -42,13 +42,17 @@ from flexflight.assembly.kernel import (
 from flexflight.assembly.parameters import LEADING_FEATURES, Parameters
 from flexflight.assembly.system import System
 from flexflight.core.atmosphere import (
+    BASE_ALTITUDE,
+    BASE_PRESSURE,
+    BASE_TEMPERATURE,
     G0,
     GAMMA,
+    LAPSE_RATE,
     MAX_ALTITUDE,
     MIN_ALTITUDE,
     R_AIR,
     RHO0,
-    isa,
+    layer_state,
 )
 from flexflight.errors import ModelError
 
@@ -56,15 +60,6 @@ FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 _F = TypeVar("_F", bound=Callable[..., Any])
 
-# U.S. Standard Atmosphere 1976 layers, as in flexflight.core.atmosphere:
-# base geopotential altitude [m] and lapse rate [K/m]. The base temperatures
-# [K] and pressures [Pa] are read from the reference isa() at the bases, where
-# its formulas return them exactly (dh = 0).
-_LAYER_ALTITUDE = (0.0, 11000.0, 20000.0)
-_LAYER_LAPSE = (-0.0065, 0.0, 0.001)
-_LAYER_BASE = isa(np.array(_LAYER_ALTITUDE))
-_LAYER_TEMPERATURE = tuple(float(t) for t in _LAYER_BASE.temperature)
-_LAYER_PRESSURE = tuple(float(p) for p in _LAYER_BASE.pressure)
 _N_LEADING = len(LEADING_FEATURES)
 
 _KERNELS: list[Callable[..., Any]] = []
@@ -216,6 +211,7 @@ def _compiled() -> types.SimpleNamespace:
         raise ModelError("numba is not installed; pip install flexflight[fast]") from error
     namespace = dict(globals())
     namespace["_prange"] = numba.prange
+    namespace["layer_state"] = numba.njit(cache=True)(layer_state)  # shared with core.isa
     for function in _KERNELS:
         rebuilt = types.FunctionType(
             function.__code__,
@@ -241,18 +237,15 @@ def _atmosphere(altitude: float) -> tuple[float, float, bool]:
     if not (altitude >= MIN_ALTITUDE and altitude <= MAX_ALTITUDE):
         return math.nan, math.nan, False
     layer = 0
-    for i in range(1, len(_LAYER_ALTITUDE)):
-        if altitude >= _LAYER_ALTITUDE[i]:
+    for i in range(1, len(BASE_ALTITUDE)):
+        if altitude >= BASE_ALTITUDE[i]:
             layer = i
-    dh = altitude - _LAYER_ALTITUDE[layer]
-    t_b = _LAYER_TEMPERATURE[layer]
-    p_b = _LAYER_PRESSURE[layer]
-    lapse = _LAYER_LAPSE[layer]
-    temperature = t_b + lapse * dh
-    if lapse == 0.0:
-        pressure = p_b * math.exp(-G0 * dh / (R_AIR * t_b))
-    else:
-        pressure = p_b * (temperature / t_b) ** (-G0 / (R_AIR * lapse))
+    temperature, pressure = layer_state(
+        altitude - BASE_ALTITUDE[layer],
+        BASE_TEMPERATURE[layer],
+        BASE_PRESSURE[layer],
+        LAPSE_RATE[layer],
+    )
     density = pressure / (R_AIR * temperature)
     return density, math.sqrt(GAMMA * R_AIR * temperature), True
 

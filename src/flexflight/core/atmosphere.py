@@ -45,29 +45,41 @@ MAX_ALTITUDE = 32000.0
 _SUTHERLAND_BETA = 1.458e-6  # [kg/(m s K^0.5)]
 _SUTHERLAND_S = 110.4  # [K]
 
-# Layer base geopotential altitude [m] and lapse rate [K/m]; the base
-# temperatures and pressures follow from continuity.
-_BASE_ALTITUDE = (0.0, 11000.0, 20000.0)
-_LAPSE_RATE = (-0.0065, 0.0, 0.001)
+BASE_ALTITUDE = (0.0, 11000.0, 20000.0)
+"""Base geopotential altitude of each layer [m]."""
+LAPSE_RATE = (-0.0065, 0.0, 0.001)
+"""Temperature lapse rate of each layer [K/m]."""
+
+
+def layer_state(dh: Any, t_b: float, p_b: float, lapse: float) -> tuple[Any, Any]:
+    """Temperature [K] and pressure [Pa] ``dh`` [m] above the base of a layer with base
+    temperature ``t_b`` [K], base pressure ``p_b`` [Pa] and lapse rate ``lapse`` [K/m]
+    (hydrostatic equation of a perfect gas).
+
+    ``dh`` may be a float or an array, real or complex; the compiled kernel
+    (:mod:`flexflight.assembly.compiled`) compiles this same function with numba.
+    """
+    temperature = t_b + lapse * dh
+    if lapse == 0.0:
+        pressure = p_b * np.exp(-G0 * dh / (R_AIR * t_b))
+    else:
+        pressure = p_b * (temperature / t_b) ** (-G0 / (R_AIR * lapse))
+    return temperature, pressure
 
 
 def _layer_bases() -> tuple[tuple[float, ...], tuple[float, ...]]:
-    """Base temperatures [K] and pressures [Pa] of the three layers."""
+    """Base temperatures [K] and pressures [Pa] of the layers, from continuity."""
     temps, pressures = [T0], [P0]
-    for i in range(len(_BASE_ALTITUDE) - 1):
-        dh = _BASE_ALTITUDE[i + 1] - _BASE_ALTITUDE[i]
-        t_b, p_b, lapse = temps[-1], pressures[-1], _LAPSE_RATE[i]
-        t_top = t_b + lapse * dh
-        if lapse == 0.0:
-            p_top = p_b * float(np.exp(-G0 * dh / (R_AIR * t_b)))
-        else:
-            p_top = p_b * (t_top / t_b) ** (-G0 / (R_AIR * lapse))
-        temps.append(t_top)
-        pressures.append(p_top)
+    for i in range(len(BASE_ALTITUDE) - 1):
+        dh = BASE_ALTITUDE[i + 1] - BASE_ALTITUDE[i]
+        t_top, p_top = layer_state(dh, temps[-1], pressures[-1], LAPSE_RATE[i])
+        temps.append(float(t_top))
+        pressures.append(float(p_top))
     return tuple(temps), tuple(pressures)
 
 
-_BASE_TEMPERATURE, _BASE_PRESSURE = _layer_bases()
+BASE_TEMPERATURE, BASE_PRESSURE = _layer_bases()
+"""Base temperature [K] and pressure [Pa] of each layer."""
 
 
 class Atmosphere(NamedTuple):
@@ -125,17 +137,13 @@ def isa(altitude: ArrayLike) -> Atmosphere:
         )
     temperature = np.empty_like(h)
     pressure = np.empty_like(h)
-    layer = np.searchsorted(_BASE_ALTITUDE, h_real, side="right") - 1
-    layer = np.clip(layer, 0, len(_BASE_ALTITUDE) - 1)
-    for i, (h_b, lapse) in enumerate(zip(_BASE_ALTITUDE, _LAPSE_RATE, strict=True)):
+    layer = np.searchsorted(BASE_ALTITUDE, h_real, side="right") - 1
+    layer = np.clip(layer, 0, len(BASE_ALTITUDE) - 1)
+    for i, (h_b, lapse) in enumerate(zip(BASE_ALTITUDE, LAPSE_RATE, strict=True)):
         mask = layer == i
-        dh = h[mask] - h_b
-        t_b, p_b = _BASE_TEMPERATURE[i], _BASE_PRESSURE[i]
-        temperature[mask] = t_b + lapse * dh
-        if lapse == 0.0:
-            pressure[mask] = p_b * np.exp(-G0 * dh / (R_AIR * t_b))
-        else:
-            pressure[mask] = p_b * (temperature[mask] / t_b) ** (-G0 / (R_AIR * lapse))
+        temperature[mask], pressure[mask] = layer_state(
+            h[mask] - h_b, BASE_TEMPERATURE[i], BASE_PRESSURE[i], lapse
+        )
     density = pressure / (R_AIR * temperature)
     speed_of_sound = np.sqrt(GAMMA * R_AIR * temperature)
     viscosity = _SUTHERLAND_BETA * temperature**1.5 / (temperature + _SUTHERLAND_S)
