@@ -609,7 +609,7 @@ class _OutputErrorObjective:
         )
         self.floor = 1e-14 * float(np.mean(measured**2) + 1e-300)
         self.variance = _variance(v, self.floor)
-        self._last: tuple[FloatArray, list[FloatArray]] = (p, v)
+        self._last: tuple[FloatArray, list[FloatArray]] = (p.copy(), v)
         self._current = v
 
     def linearize(self, p: FloatArray) -> tuple[FloatArray, FloatArray, float]:
@@ -619,12 +619,12 @@ class _OutputErrorObjective:
 
     def trial(self, p: FloatArray) -> float:
         v = self.problem.residuals(p)
-        self._last = (p, v)
+        self._last = (p.copy(), v)  # keyed on the values: p may be a new or a changed array
         return _weighted(v, self.variance) if _finite(v) else float("inf")
 
     def relax(self, p: FloatArray) -> tuple[float, float]:
         last_p, v = self._last
-        if last_p is not p:
+        if not np.array_equal(last_p, p):
             v = self.problem.residuals(p)
         self._current = v
         new_variance = _variance(v, self.floor)

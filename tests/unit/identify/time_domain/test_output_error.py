@@ -18,7 +18,11 @@ from flexflight.identify.time_domain.coloured_residuals import (
     coloured_information,
     residual_correlation,
 )
-from flexflight.identify.time_domain.output_error import estimate_output_error
+from flexflight.identify.time_domain.output_error import (
+    MeasurementProblem,
+    _OutputErrorObjective,
+    estimate_output_error,
+)
 
 TRUTH = {"Z_a": -1.2, "Z_d": -0.15, "M_a": -4.0, "M_q": -1.5, "M_d": -6.0}
 OUTPUTS = ("alpha", "q", "nz")
@@ -190,3 +194,17 @@ def test_coloured_information_equals_the_double_sum() -> None:
     np.testing.assert_allclose(coloured_information(s, v, w, lags), total, atol=1e-10)
     k = 3
     assert r[lags + k, 0, 1] == pytest.approx(np.sum(v[:-k, 0] * v[k:, 1]) / (n - k))
+
+
+def test_relax_after_a_trial_uses_the_values_of_p_not_its_identity() -> None:
+    """An array changed in place after ``trial`` is a new point: its residuals are recomputed."""
+    model, records = _model(), [_record("m1", 13)]
+    problem = MeasurementProblem(model, records, None, (), None, True, "central")
+    p = problem.start_vector(_truth())
+    objective = _OutputErrorObjective(problem, p)
+    trial = p.copy()
+    objective.trial(trial)
+    trial[: len(TRUTH)] *= 1.3  # same object, other values
+    _, likelihood = objective.relax(trial)
+    fresh = _OutputErrorObjective(problem, trial.copy())
+    assert likelihood == pytest.approx(fresh.relax(trial.copy())[1], rel=1e-12)
