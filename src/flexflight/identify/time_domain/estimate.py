@@ -1,15 +1,23 @@
-"""What the results of the time-domain estimators (output error, filter error) share."""
+"""What the results of the time-domain estimators (output error, filter error) share.
+
+The accuracy of both comes from :func:`flexflight.identify.accuracy.information_accuracy`
+on the information matrix of all unknowns (θ, and per maneuver the free x0 and biases):
+unknowns the data cannot determine are listed by name in ``unidentifiable`` with infinite
+Cramér–Rao bounds, and the result says so in ``message``, ``to_dict()`` and
+:meth:`TimeDomainEstimate.require_converged`. ``converged`` stays the optimizer's verdict.
+"""
 
 from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import ClassVar, Self
+from typing import Any, ClassVar, Self
 
 import numpy as np
 from numpy.typing import NDArray
 
-from flexflight.errors import ConvergenceError
+from flexflight.errors import ConvergenceError, IdentificationError
+from flexflight.identify.accuracy import InformationAccuracy
 
 FloatArray = NDArray[np.float64]
 
@@ -31,9 +39,16 @@ class TimeDomainEstimate:
     estimate
         θ̂ [parameter units], shape (n_θ,).
     cramer_rao
-        Cramér–Rao bounds sqrt(diag F⁻¹) of θ̂ [parameter units], shape (n_θ,).
+        Cramér–Rao bounds sqrt(diag F⁻¹) of θ̂ [parameter units], shape (n_θ,); +inf for
+        the parameters in ``unidentifiable``.
     covariance
-        F⁻¹ over the global unknowns (initial states and biases marginalised out).
+        F⁻¹ over the global unknowns (initial states and biases marginalised out): the
+        pseudo-inverse F⁺ of :mod:`flexflight.identify.accuracy`, +inf on the diagonal of
+        unidentifiable unknowns.
+    correlation
+        Correlation ρ_ij of the global unknowns of ``covariance`` [-] (for unidentifiable
+        unknowns the limit of :mod:`flexflight.identify.accuracy`, e.g. −1 for a and b of
+        which only a + b enters).
     fitted_outputs
         Outputs in the cost, in the order of the biases.
     initial_names
@@ -51,9 +66,15 @@ class TimeDomainEstimate:
     iterations
         Accepted steps.
     converged, message
-        Whether the convergence criteria were met, and why it stopped.
+        Whether the convergence criteria of the optimizer were met, and why it stopped
+        (followed by ``identifiability`` when some unknown is not determined).
     method
         ``"gauss-newton"`` or ``"levenberg-marquardt"``.
+    unidentifiable
+        Unknowns the data cannot determine (θ names, ``"<maneuver>:x0[<state>]"``,
+        ``"<maneuver>:bias[<output>]"``, ``"sigma[<input>]"``); empty when all are determined.
+    identifiability
+        Which combinations are undetermined and what to do; "" when all are determined.
     """
 
     LABEL: ClassVar[str] = "estimation"
@@ -62,6 +83,7 @@ class TimeDomainEstimate:
     estimate: FloatArray
     cramer_rao: FloatArray
     covariance: FloatArray
+    correlation: FloatArray
     fitted_outputs: tuple[str, ...]
     initial_names: tuple[str, ...]
     free_initial: tuple[str, ...]
@@ -74,6 +96,8 @@ class TimeDomainEstimate:
     converged: bool
     message: str
     method: str
+    unidentifiable: tuple[str, ...]
+    identifiability: str
 
     @property
     def values(self) -> dict[str, float]:
@@ -86,13 +110,58 @@ class TimeDomainEstimate:
         return relative_percent(self.cramer_rao, self.estimate)
 
     @property
-    def correlation(self) -> FloatArray:
-        """Correlation ρ_ij = P_ij/sqrt(P_ii P_jj) of the global unknowns of ``covariance``."""
-        scale = np.sqrt(np.diag(self.covariance))
-        return np.asarray(self.covariance / np.outer(scale, scale))
+    def usable(self) -> bool:
+        """Converged, and every unknown determined by the data."""
+        return self.converged and not self.unidentifiable
 
     def require_converged(self) -> Self:
-        """This result, or :class:`ConvergenceError` with the message when it did not converge."""
+        """This result when it is :attr:`usable`.
+
+        Raises
+        ------
+        ConvergenceError
+            When the optimizer did not converge (the message).
+        IdentificationError
+            When it converged but the data do not determine ``unidentifiable``.
+        """
         if not self.converged:
             raise ConvergenceError(f"{self.LABEL} did not converge: {self.message}")
+        if self.unidentifiable:
+            raise IdentificationError(
+                f"{self.LABEL} converged, but {self.identifiability}; unidentifiable: "
+                f"{list(self.unidentifiable)}"
+            )
         return self
+
+    def verdict(self) -> dict[str, Any]:
+        """Convergence and identifiability, the entries every ``to_dict()`` starts with."""
+        return {
+            "method": self.method,
+            "converged": self.converged,
+            "usable": self.usable,
+            "message": self.message,
+            "unidentifiable": list(self.unidentifiable),
+            "identifiability": self.identifiability,
+        }
+
+
+def accuracy_fields(accuracy: InformationAccuracy, count: int, message: str) -> dict[str, Any]:
+    """The accuracy fields of a :class:`TimeDomainEstimate` from the accuracy of all unknowns.
+
+    Parameters
+    ----------
+    accuracy
+        :func:`~flexflight.identify.accuracy.information_accuracy` of all unknowns.
+    count
+        Leading (global) unknowns kept in ``covariance`` and ``correlation``.
+    message
+        The optimizer's message; the identifiability diagnostic is appended.
+    """
+    diagnostic = accuracy.message
+    return {
+        "covariance": accuracy.covariance[:count, :count],
+        "correlation": accuracy.correlation[:count, :count],
+        "unidentifiable": accuracy.unidentifiable_names,
+        "identifiability": diagnostic,
+        "message": f"{message}; {diagnostic}" if diagnostic else message,
+    }

@@ -53,7 +53,9 @@ and the message, because the data then cannot separate measurement and process n
 **Sensitivities**: ν and B by central differences through the batch axis (δ_j =
 10⁻⁵·max(|p_j|, 1), as output error): one discretization, one Riccati solve per row and one
 vectorized filter pass over the (1 + 2 n_local)-row batch per maneuver, initial states and
-biases included. Accuracy: Cramér–Rao ``sqrt(diag F⁻¹)``. With no process-noise input
+biases included. Accuracy: Cramér–Rao ``sqrt(diag F⁻¹)`` through
+:func:`~flexflight.identify.accuracy.information_accuracy` (unknowns the data cannot
+determine are named in ``unidentifiable``, with infinite bounds). With no process-noise input
 (σ absent, K = 0, B = R) the method *is* output error and gives its estimate.
 
 Linear structures only; the nonlinear aircraft would need an extended Kalman filter.
@@ -72,9 +74,10 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.linalg import LinAlgError, solve_discrete_are, solve_discrete_lyapunov
 
 from flexflight.errors import IdentificationError
+from flexflight.identify.accuracy import information_accuracy
 from flexflight.identify.structures.linear_structure import LinearStructure
 from flexflight.identify.structures.parameterized_model import LinearStructureModel, ManeuverRecord
-from flexflight.identify.time_domain.estimate import TimeDomainEstimate
+from flexflight.identify.time_domain.estimate import TimeDomainEstimate, accuracy_fields
 from flexflight.identify.time_domain.output_error import (
     STEPS,
     MeasurementProblem,
@@ -185,9 +188,7 @@ class FilterErrorResult(TimeDomainEstimate):
     def to_dict(self) -> dict[str, Any]:
         """Plain-Python summary for JSON reports (no time histories)."""
         return {
-            "method": self.method,
-            "converged": self.converged,
-            "message": self.message,
+            **self.verdict(),
             "iterations": self.iterations,
             "cost_history": list(self.cost_history),
             "fitted_outputs": list(self.fitted_outputs),
@@ -520,7 +521,7 @@ def estimate_filter_error(
     oe_names = unknown_names(problem)
     names = oe_names[:n_theta] + [f"sigma[{n}]" for n in noise] + oe_names[n_theta:]
     run = minimize(objective, p, names, method, max_iterations, tolerance, progress)
-    return _result(objective, run.estimate, noise, run, method)
+    return _result(objective, run.estimate, noise, names, run, method)
 
 
 def _without(record: ManeuverRecord, columns: Sequence[int]) -> ManeuverRecord:
@@ -575,14 +576,14 @@ def _result(
     objective: _FilterObjective,
     p: FloatArray,
     noise: tuple[str, ...],
+    names: list[str],
     run: Minimization,
     method: str,
 ) -> FilterErrorResult:
     """Accuracy at the final estimate, the filters and the innovations of every maneuver."""
     information, _, _ = objective.linearize(p)
-    scale = 1.0 / np.sqrt(np.diag(information))
-    covariance = scale[:, None] * np.linalg.inv(information * np.outer(scale, scale)) * scale
-    sigma = np.sqrt(np.diag(covariance))
+    accuracy = information_accuracy(information, names, LABEL)
+    sigma = accuracy.cramer_rao
     layout, problem = objective.layout, objective.problem
     n_model, n_free = layout.n_theta, len(layout.free_index)
     n_theta = objective.n_params
@@ -613,7 +614,6 @@ def _result(
         process_noise_inputs=noise,
         process_noise=np.abs(p[n_theta:n_model]),
         process_noise_cramer_rao=sigma[n_theta:n_model],
-        covariance=covariance[:n_model, :n_model],
         measurement_noise=np.diag(objective.variance),
         constrained_outputs=objective.constrained,
         fitted_outputs=problem.fitted,
@@ -630,11 +630,15 @@ def _result(
         cost_history=run.cost_history,
         iterations=run.iterations,
         converged=run.converged,
-        message=run.message
-        + (
-            f"; R held at its positivity floor for {list(objective.constrained)}"
-            if objective.constrained
-            else ""
-        ),
         method=method,
+        **accuracy_fields(
+            accuracy,
+            n_model,
+            run.message
+            + (
+                f"; R held at its positivity floor for {list(objective.constrained)}"
+                if objective.constrained
+                else ""
+            ),
+        ),
     )

@@ -12,9 +12,11 @@ x0 of each maneuver, output biases b of each maneuver].
 * **R** is the residual covariance, estimated as ``R̂ = diag((1/N) Σ_k v_k v_kᵀ)``:
   **diagonal**, as in both reference codes. Relaxation strategy: R is held fixed while θ
   takes a step (including its step halvings or λ trials), then updated from the new residuals.
-* **Steps**: Gauss–Newton ``Δp = F⁻¹ Σ Sᵀ R⁻¹ v`` (F = Σ Sᵀ R⁻¹ S) with up to 10 step halvings
-  when the cost rises, or Levenberg–Marquardt on the scaled system ``D F D`` with
-  ``D = diag(F)^{-1/2}``, λ₀ = 10⁻³, factor 10 (``LMmethod.m``).
+* **Steps**: Gauss–Newton ``Δp = F⁺ Σ Sᵀ R⁻¹ v`` (F = Σ Sᵀ R⁻¹ S; F⁺ its pseudo-inverse,
+  :func:`~flexflight.identify.accuracy.pseudo_inverse`, so a singular F gives the
+  minimum-norm step) with up to 10 step halvings when the cost rises, or
+  Levenberg–Marquardt on the scaled system ``D F D`` with ``D = diag(F)^{-1/2}``,
+  λ₀ = 10⁻³, factor 10 (``LMmethod.m``).
 * **Convergence** (Jategaonkar): relative change of det R and relative change of the cost
   both below ``tolerance`` (10⁻⁴), at most 50 iterations. When no step lowers the cost the
   estimate is at the optimum if the predicted decrease ``½ Gᵀ F⁻¹ G`` is below ``tolerance``
@@ -28,7 +30,12 @@ x0 of each maneuver, output biases b of each maneuver].
   ``sensitivity="forward"`` gives Jategaonkar's δ_j = 10⁻⁶·max(|θ_j|, 1) at half the rows.
   Bias sensitivities are the identity.
 * **Accuracy**: Cramér–Rao ``σ = sqrt(diag F⁻¹)`` and the coloured-residual correction of
-  Morelli & Klein (:mod:`flexflight.identify.time_domain.coloured_residuals`).
+  Morelli & Klein (:mod:`flexflight.identify.time_domain.coloured_residuals`), both through
+  :func:`~flexflight.identify.accuracy.information_accuracy`: unknowns the data cannot
+  determine (null directions of F) are named in ``unidentifiable`` with infinite bounds.
+  The corrected covariance ``F⁺ M F⁺`` can have negative diagonal entries (the truncated
+  residual autocorrelation makes M indefinite); those parameters are named in
+  ``negative_corrected_variance`` and their corrected bound is NaN, not hidden.
 """
 
 from __future__ import annotations
@@ -42,9 +49,14 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from flexflight.errors import IdentificationError
+from flexflight.identify.accuracy import information_accuracy, pseudo_inverse
 from flexflight.identify.structures.parameterized_model import ManeuverRecord, ParameterizedModel
 from flexflight.identify.time_domain.coloured_residuals import coloured_information
-from flexflight.identify.time_domain.estimate import TimeDomainEstimate, relative_percent
+from flexflight.identify.time_domain.estimate import (
+    TimeDomainEstimate,
+    accuracy_fields,
+    relative_percent,
+)
 
 FloatArray = NDArray[np.float64]
 
@@ -66,7 +78,12 @@ class OutputErrorResult(TimeDomainEstimate):
     Parameters
     ----------
     cramer_rao_corrected
-        Bounds corrected for coloured residuals (Morelli & Klein) [parameter units], (n_θ,).
+        Bounds corrected for coloured residuals (Morelli & Klein) [parameter units], (n_θ,);
+        +inf for unidentifiable parameters, NaN for those in ``negative_corrected_variance``.
+    negative_corrected_variance
+        Parameters whose corrected variance came out negative (its bound does not exist;
+        the residual autocorrelation estimate is not positive definite: try fewer
+        ``residual_lags``).
     residual_covariance
         R̂, diagonal, shape (n_fit, n_fit) [output units²], rows ``fitted_outputs``.
     output_names
@@ -80,6 +97,7 @@ class OutputErrorResult(TimeDomainEstimate):
     LABEL: ClassVar[str] = "output error"
 
     cramer_rao_corrected: FloatArray
+    negative_corrected_variance: tuple[str, ...]
     residual_covariance: FloatArray
     output_names: tuple[str, ...]
     simulated: Mapping[str, FloatArray]
@@ -107,9 +125,8 @@ class OutputErrorResult(TimeDomainEstimate):
     def to_dict(self) -> dict[str, Any]:
         """Plain-Python summary for JSON reports (no time histories)."""
         return {
-            "method": self.method,
-            "converged": self.converged,
-            "message": self.message,
+            **self.verdict(),
+            "negative_corrected_variance": list(self.negative_corrected_variance),
             "iterations": self.iterations,
             "cost_history": list(self.cost_history),
             "fitted_outputs": list(self.fitted_outputs),
@@ -375,13 +392,25 @@ def _scaled_solve(
     names: Sequence[str],
     label: str = "output error",
 ) -> FloatArray:
-    """Δp from ``(D F D + λ I) δ = −D G``, ``Δp = D δ``, ``D = diag(F)^{-1/2}``."""
+    """Δp from ``(D F D + λ I) δ = −D G``, ``Δp = D δ``, ``D = diag(F)^{-1/2}``.
+
+    λ = 0 is the Gauss–Newton step ``Δp = −F⁺ G`` with the pseudo-inverse of
+    :func:`~flexflight.identify.accuracy.pseudo_inverse` (minimum norm when F is singular).
+    """
+    finite = np.all(np.isfinite(information), axis=1) & np.isfinite(gradient)
+    if not np.all(finite):
+        raise IdentificationError(
+            f"{label}: the information or the gradient is not finite for "
+            f"{[names[int(i)] for i in np.flatnonzero(~finite)]} (a diverging model output)"
+        )
     diagonal = np.diag(information)
     dead = [names[int(i)] for i in np.flatnonzero(~(diagonal > 0))]
     if dead:
         raise IdentificationError(
             f"{label}: the outputs do not depend on {dead}; fix them or fit other outputs"
         )
+    if damping == 0.0:
+        return np.asarray(-(pseudo_inverse(information, names, label) @ gradient))
     scale = 1.0 / np.sqrt(diagonal)
     scaled = information * np.outer(scale, scale) + damping * np.eye(diagonal.size)
     return np.asarray(scale * np.linalg.solve(scaled, -scale * gradient))
@@ -659,17 +688,23 @@ def _result(
     sens = problem.sensitivities(p)
     weights = 1.0 / variance
     information, _ = problem.normal_equations(sens, weights)
-    scale = 1.0 / np.sqrt(np.diag(information))
-    covariance = scale[:, None] * np.linalg.inv(information * np.outer(scale, scale)) * scale
+    accuracy = information_accuracy(information, unknown_names(problem), "estimate_output_error")
     middle = np.zeros_like(information)
     for m, (v, s) in enumerate(sens):
         index = problem.layout.local(m)
         middle[np.ix_(index, index)] += coloured_information(s, v, weights, residual_lags)
-    corrected = covariance @ middle @ covariance
-    sigma = np.sqrt(np.diag(covariance))
-    sigma_c = np.sqrt(np.abs(np.diag(corrected)))
+    sigma = accuracy.cramer_rao
+    sigma_c, negative = accuracy.corrected_bounds(middle)
     layout = problem.layout
     n_theta, n_free = layout.n_theta, len(layout.free_index)
+    names = tuple(problem.model.parameter_names)
+    negative_theta = tuple(names[i] for i in negative if i < n_theta)
+    if negative_theta:
+        message += (
+            f"; the coloured-residual corrected variance of {list(negative_theta)} is negative "
+            "(the residual autocorrelation estimate is not positive definite), so their "
+            "corrected bounds are NaN"
+        )
     initial, initial_cr, bias, bias_cr, simulated, residuals = {}, {}, {}, {}, {}, {}
     outputs = problem.model.output_names
     for m, record in enumerate(problem.records):
@@ -691,11 +726,11 @@ def _result(
                 measured[:, j] = record.outputs[:, column]
         simulated[record.name], residuals[record.name] = y, measured - y
     return OutputErrorResult(
-        parameter_names=tuple(problem.model.parameter_names),
+        parameter_names=names,
         estimate=p[:n_theta].copy(),
         cramer_rao=sigma[:n_theta],
         cramer_rao_corrected=sigma_c[:n_theta],
-        covariance=covariance[:n_theta, :n_theta],
+        negative_corrected_variance=negative_theta,
         residual_covariance=np.diag(variance),
         fitted_outputs=problem.fitted,
         output_names=tuple(outputs),
@@ -710,6 +745,6 @@ def _result(
         cost_history=tuple(history),
         iterations=iterations,
         converged=converged,
-        message=message,
         method=method,
+        **accuracy_fields(accuracy, n_theta, message),
     )

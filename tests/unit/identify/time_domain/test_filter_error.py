@@ -8,12 +8,14 @@ independent Riccati recursion and ``scipy.signal.cont2discrete`` (no published v
 from __future__ import annotations
 
 import json
+import warnings
 
 import numpy as np
 import pytest
 from scipy.signal import cont2discrete
 
 from flexflight.errors import IdentificationError
+from flexflight.identify.structures.linear_structure import LinearStructure, Parameter
 from flexflight.identify.structures.parameterized_model import LinearStructureModel, ManeuverRecord
 from flexflight.identify.time_domain.filter_error import estimate_filter_error, steady_state_filter
 from flexflight.identify.time_domain.output_error import estimate_output_error
@@ -138,3 +140,46 @@ def test_bad_structures_and_records_are_reported() -> None:
     unstable = gust_structure().with_values({"M_a": 4.0})
     with pytest.raises(IdentificationError, match="unstable"):
         estimate_filter_error(unstable, [record], process_noise_inputs=["ag"])
+
+
+def test_parameters_entering_only_as_a_sum_are_named_unidentifiable() -> None:
+    """M_δ = a + b in the gust model: F is singular; a, b named with +inf bounds, no warning."""
+    base = gust_structure()
+    values = {p.name: p.value for p in base.parameters if p.name != "M_d"}
+    structure = LinearStructure(
+        states=base.states,
+        inputs=base.inputs,
+        outputs=base.outputs,
+        parameters=tuple(Parameter(k, v) for k, v in {**values, "a": -4.0, "b": -2.0}.items()),
+        F={
+            ("alpha", "alpha"): "Z_a",
+            ("alpha", "q"): 1.0,
+            ("q", "alpha"): "M_a",
+            ("q", "q"): "M_q",
+        },
+        G={
+            ("alpha", "de"): "Z_d",
+            ("q", "de"): lambda p: p["a"] + p["b"],
+            ("alpha", "ag"): "Z_a",
+            ("q", "ag"): "M_a",
+        },
+        H0={("alpha", "alpha"): 1.0, ("q", "q"): 1.0},
+    )
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        fe = estimate_filter_error(
+            structure, [gust_record(6, gust=0.02)], process_noise_inputs=["ag"]
+        )
+    assert fe.converged, fe.message
+    index = [fe.parameter_names.index(n) for n in ("a", "b")]
+    assert np.all(np.isposinf(fe.cramer_rao[index])), fe.cramer_rao
+    assert fe.unidentifiable == ("a", "b")
+    others = np.delete(fe.cramer_rao, index)
+    assert np.all(np.isfinite(others) & (others > 0))
+    assert np.all(np.isfinite(fe.process_noise_cramer_rao))
+    assert not np.any(np.isnan(fe.correlation))
+    assert "['a', 'b']" in fe.message
+    summary = json.loads(json.dumps(fe.to_dict()))
+    assert summary["unidentifiable"] == ["a", "b"] and summary["usable"] is False
+    with pytest.raises(IdentificationError, match=r"\['a', 'b'\]"):
+        fe.require_converged()

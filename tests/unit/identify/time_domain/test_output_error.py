@@ -7,6 +7,7 @@ the checks are against that truth and against brute-force sums (no published val
 from __future__ import annotations
 
 import itertools
+import warnings
 
 import numpy as np
 import pytest
@@ -196,6 +197,101 @@ def test_coloured_information_equals_the_double_sum() -> None:
     assert r[lags + k, 0, 1] == pytest.approx(np.sum(v[:-k, 0] * v[k:, 1]) / (n - k))
 
 
+SUM_TRUTH = {"Z_a": -1.2, "Z_d": -0.15, "M_a": -4.0, "M_q": -1.5, "a": -4.0, "b": -2.0}
+
+
+def _sum_model(separation: float = 0.0) -> LinearStructureModel:
+    """The short period with M_δ = a + b: only the sum enters (and a in ∂α̇/∂q = 1 + s·a)."""
+    return LinearStructureModel(
+        LinearStructure(
+            states=("alpha", "q"),
+            inputs=("de",),
+            outputs=("alpha", "q"),
+            parameters=tuple(Parameter(k, v) for k, v in SUM_TRUTH.items()),
+            F={
+                ("alpha", "alpha"): "Z_a",
+                ("alpha", "q"): lambda p: 1.0 + separation * p["a"],
+                ("q", "alpha"): "M_a",
+                ("q", "q"): "M_q",
+            },
+            G={("alpha", "de"): "Z_d", ("q", "de"): lambda p: p["a"] + p["b"]},
+            H0={("alpha", "alpha"): 1.0, ("q", "q"): 1.0},
+        )
+    )
+
+
+def _sum_record(seed: int) -> ManeuverRecord:
+    record = _record("m1", seed)
+    t, u = record.times, record.inputs
+    y = _sum_model().structure.simulate(None, t, u)[0]
+    noise = np.random.default_rng(seed).normal(size=y.shape) * NOISE[:2]
+    return ManeuverRecord("m1", t, u, y + noise, ("de",), ("alpha", "q"))
+
+
+EQUAL = [-1.2, -0.15, -4.0, -1.5, -3.0, -3.0]
+"""A start with a = b: the columns of a and b in F are equal to the last bit."""
+
+
+@pytest.mark.parametrize(
+    ("method", "start", "seed"),
+    [
+        ("levenberg-marquardt", None, 11),  # was: NaN bounds and a RuntimeWarning
+        ("gauss-newton", None, 11),
+        ("gauss-newton", EQUAL, 0),  # was: LinAlgError (Singular matrix)
+        ("gauss-newton", EQUAL, 2),  # was: finite bounds of 10⁶ from rounding, a and b unnamed
+    ],
+)
+def test_parameters_entering_only_as_a_sum_are_named_unidentifiable(
+    method: str, start: list[float] | None, seed: int
+) -> None:
+    """F is singular: a, b are named, their bounds are +inf (not NaN), and no warning."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        result = estimate_output_error(
+            _sum_model(),
+            [_sum_record(seed)],
+            start,
+            method=method,  # type: ignore[arg-type]
+        )
+    assert result.converged, result.message
+    index = [result.parameter_names.index(n) for n in ("a", "b")]
+    assert np.all(np.isposinf(result.cramer_rao[index])), result.cramer_rao
+    assert np.all(np.isposinf(result.cramer_rao_corrected[index]))
+    assert result.unidentifiable == ("a", "b")
+    others = np.delete(result.cramer_rao, index)
+    assert np.all(np.isfinite(others) & (others > 0))
+    assert result.correlation[index[0], index[1]] == pytest.approx(-1.0)
+    assert not np.any(np.isnan(result.correlation))
+    assert "['a', 'b']" in result.identifiability and "['a', 'b']" in result.message
+    assert result.estimate[index].sum() == pytest.approx(-6.0, abs=0.2)
+    summary = result.to_dict()
+    assert summary["unidentifiable"] == ["a", "b"] and summary["usable"] is False
+    assert not result.usable
+    with pytest.raises(IdentificationError, match=r"\['a', 'b'\]"):
+        result.require_converged()
+
+
+@pytest.mark.parametrize(("separation", "unidentifiable"), [(1e-9, ("a", "b")), (1e-3, ())])
+def test_nearly_singular_information_gives_bounds_not_linalg_errors(
+    separation: float, unidentifiable: tuple[str, ...]
+) -> None:
+    """a also enters ∂α̇/∂q with a small weight s: F is nearly singular; no LinAlgError, NaN or
+    warning. At 10⁻⁹ the a − b direction is below the threshold of
+    :mod:`flexflight.identify.accuracy` (named, inf bounds); at 10⁻³ it is determined (large,
+    finite bounds)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        result = estimate_output_error(
+            _sum_model(separation), [_sum_record(12)], EQUAL, method="gauss-newton"
+        )
+    assert not np.any(np.isnan(result.cramer_rao))
+    assert not np.any(np.isnan(result.cramer_rao_corrected))
+    assert np.all(result.cramer_rao > 0)
+    index = [result.parameter_names.index(n) for n in ("a", "b")]
+    assert np.all(result.cramer_rao[index] > 100 * result.cramer_rao[0]), result.cramer_rao
+    assert result.unidentifiable == unidentifiable
+
+
 def test_relax_after_a_trial_uses_the_values_of_p_not_its_identity() -> None:
     """An array changed in place after ``trial`` is a new point: its residuals are recomputed."""
     model, records = _model(), [_record("m1", 13)]
@@ -208,3 +304,24 @@ def test_relax_after_a_trial_uses_the_values_of_p_not_its_identity() -> None:
     _, likelihood = objective.relax(trial)
     fresh = _OutputErrorObjective(problem, trial.copy())
     assert likelihood == pytest.approx(fresh.relax(trial.copy())[1], rel=1e-12)
+
+
+def test_negative_corrected_variance_is_reported_not_hidden(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """An indefinite Morelli–Klein middle matrix: the parameters are named, bounds NaN."""
+    from flexflight.identify.time_domain import output_error
+
+    def indefinite(*args: object, **kwargs: object) -> np.ndarray:
+        middle = coloured_information(*args, **kwargs)  # type: ignore[arg-type]
+        return -middle
+
+    monkeypatch.setattr(output_error, "coloured_information", indefinite)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        result = estimate_output_error(_model(), [_record("m1", 14)], _truth())
+    assert np.all(np.isnan(result.cramer_rao_corrected)), result.cramer_rao_corrected
+    assert result.negative_corrected_variance == tuple(TRUTH)
+    assert np.all(np.isfinite(result.cramer_rao))
+    assert "negative" in result.message
+    assert result.to_dict()["negative_corrected_variance"] == list(TRUTH)
