@@ -22,7 +22,8 @@ through the batch axis of :meth:`LinearStructure.frequency_response`: one evalua
 
 The accuracy measures are the note's §2.5 (Cramér–Rao bound, insensitivity, correlation), from
 ``H = JᵣᵀJᵣ`` of the stacked weighted errors of all pairs
-(:func:`~flexflight.identify.frequency_domain.transfer_function.parameter_accuracy`).
+(:func:`~flexflight.identify.frequency_domain.transfer_function.parameter_accuracy`);
+parameters the data cannot determine are named in ``unidentifiable`` with infinite bounds.
 :func:`reduce_structure`
 is the §2.5 structure reduction: drop (fix) the worst parameter, re-converge, repeat.
 
@@ -134,6 +135,11 @@ class StateSpaceFit:
         (only when the pairs were not named).
     evaluations
         Residual evaluations of the search [-].
+    unidentifiable
+        Parameters the data cannot determine (infinite CR bound; e.g. one acting only on
+        outputs that are not fitted, or two that enter only as a combination).
+    identifiability
+        Which combinations are undetermined and what to do; "" when all are determined.
     """
 
     structure: LinearStructure
@@ -150,6 +156,8 @@ class StateSpaceFit:
     drop_candidates: tuple[str, ...]
     skipped_pairs: tuple[Pair, ...]
     evaluations: int
+    unidentifiable: tuple[str, ...]
+    identifiability: str
 
     def pair(self, output: str, input: str) -> PairFit:
         """The fitted pair ``output/input``."""
@@ -194,6 +202,7 @@ class StateSpaceFit:
             self.cramer_rao_percent,
             self.insensitivity_percent,
             self.drop_candidates,
+            self.identifiability,
         )
 
     def to_dict(self) -> dict[str, Any]:
@@ -226,6 +235,8 @@ class StateSpaceFit:
             },
             "correlation": self.correlation.tolist(),
             "drop_candidates": list(self.drop_candidates),
+            "unidentifiable": list(self.unidentifiable),
+            "identifiability": self.identifiability,
             "guidance": self.guidance(),
         }
 
@@ -418,7 +429,7 @@ def fit_state_space(
         theta = np.asarray(solution.x, dtype=float)
         evaluations += int(solution.nfev)
     _check_finite(structure, names, theta, residuals(theta[None])[0], "fitted")
-    accuracy = parameter_accuracy(jacobian(theta), theta)
+    accuracy = parameter_accuracy(jacobian(theta), theta, names)
     responses = model(theta[None])
     pair_fits = tuple(
         PairFit(
@@ -448,6 +459,8 @@ def fit_state_space(
         drop_candidates=tuple(names[i] for i in accuracy.drop_candidates),
         skipped_pairs=tuple(skipped),
         evaluations=evaluations,
+        unidentifiable=tuple(names[i] for i in accuracy.unidentifiable),
+        identifiability=accuracy.identifiability,
     )
 
 

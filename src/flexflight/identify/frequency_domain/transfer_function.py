@@ -17,9 +17,13 @@ weighted residuals. Starting values come from a linear (Sanathanan–Koerner-ite
 fit at each delay of a grid. The accuracy measures are those of the note's §2.5: with D the
 gradient of the weighted errors, ``H = (20/n_ω) Σ Dᵀ W D`` (the Gauss–Newton Hessian of J, here
 ``JᵣᵀJᵣ`` of the weighted residual Jacobian), the Cramér–Rao bound ``CR_i = sqrt((H⁻¹)_ii)`` and
-the insensitivity ``I_i = 1/sqrt(H_ii)``, both also in % of |θ_i|. Parameters with CR% > 20 or
-I% > 10 (the note's guidelines) are listed as candidates to drop in the note's order: those with
-I% > 10, the most insensitive first, then the rest by decreasing CR%.
+the insensitivity ``I_i = 1/sqrt(H_ii)``, both also in % of |θ_i|. H is inverted by
+:func:`~flexflight.identify.accuracy.information_accuracy`: parameters the data cannot
+determine (null directions of H, e.g. a numerator and a denominator factor that cancel) are
+named in ``unidentifiable`` and get CR = CR% = inf, not the 0 of a plain pseudo-inverse.
+Parameters with CR% > 20 or I% > 10 (the note's guidelines) are listed as candidates to drop
+in the note's order: those with I% > 10, the most insensitive first, then the rest by
+decreasing CR%.
 Guideline: J <= 100 acceptable, J <= 50 nearly indistinguishable from the data.
 
 The point selection (:func:`fit_points`), the weighted errors (:func:`cifer_residuals`) and the
@@ -42,6 +46,7 @@ from scipy.optimize import least_squares
 
 from flexflight.analysis.response.frequency import TransferFunctionFactors, root_factors
 from flexflight.errors import IdentificationError
+from flexflight.identify.accuracy import information_accuracy
 from flexflight.identify.frequency_domain.frequency_response import EstimatedFrequencyResponse
 
 FloatArray = NDArray[np.float64]
@@ -105,6 +110,10 @@ class TransferFunctionFit:
         :attr:`ParameterAccuracy.drop_candidates`.
     factors
         Gain, zeros and poles in [ζ, ω] / (1/T) shorthand, with the delay.
+    unidentifiable
+        Parameters the data cannot determine (infinite CR bound).
+    identifiability
+        Which combinations are undetermined and what to do; "" when all are determined.
     """
 
     output: str
@@ -124,6 +133,8 @@ class TransferFunctionFit:
     coherence: FloatArray
     drop_candidates: tuple[str, ...]
     factors: TransferFunctionFactors
+    unidentifiable: tuple[str, ...]
+    identifiability: str
 
     def evaluate(self, frequencies: NDArray[Any]) -> ComplexArray:
         """T(jω) at angular frequencies ω [rad/s]."""
@@ -151,6 +162,7 @@ class TransferFunctionFit:
             self.cramer_rao_percent,
             self.insensitivity_percent,
             self.drop_candidates,
+            self.identifiability,
         )
 
     def to_dict(self) -> dict[str, Any]:
@@ -177,6 +189,8 @@ class TransferFunctionFit:
                 for i, name in enumerate(self.parameter_names)
             },
             "drop_candidates": list(self.drop_candidates),
+            "unidentifiable": list(self.unidentifiable),
+            "identifiability": self.identifiability,
             "guidance": self.guidance(),
         }
 
@@ -186,16 +200,22 @@ def drop_guidance(
     cramer_rao_percent: FloatArray,
     insensitivity_percent: FloatArray,
     drop_candidates: Sequence[str],
+    identifiability: str = "",
 ) -> str:
-    """The sentence of a fit's guidance on the parameters that could be dropped (note §2.5)."""
+    """The sentences of a fit's guidance on undetermined and droppable parameters (note §2.5).
+
+    ``identifiability`` is :attr:`~flexflight.identify.accuracy.InformationAccuracy.message`
+    ("" when the data determine every parameter).
+    """
+    undetermined = f" Not identifiable: {identifiability}." if identifiability else ""
     if not drop_candidates:
-        return " All parameters have CR% <= 20 and I% <= 10."
+        return undetermined + " All parameters have CR% <= 20 and I% <= 10."
     percents = zip(cramer_rao_percent, insensitivity_percent, strict=True)
     table = dict(zip(names, percents, strict=True))
     flagged = ", ".join(
         f"{name} (CR {table[name][0]:.3g} %, I {table[name][1]:.3g} %)" for name in drop_candidates
     )
-    return (
+    return undetermined + (
         f" Candidates to drop (insensitive first, then by CR): {flagged}; drop one at a time "
         "and re-fit (note §2.5)."
     )
@@ -299,14 +319,19 @@ class ParameterAccuracy:
     Parameters
     ----------
     cramer_rao, insensitivity
-        CR_i and I_i [units of θ_i], shape (n_θ,).
+        CR_i and I_i [units of θ_i], shape (n_θ,); CR_i = inf for unidentifiable θ_i.
     cramer_rao_percent, insensitivity_percent
-        ``100 CR_i/|θ_i|`` and ``100 I_i/|θ_i|`` [%] (inf where θ_i = 0).
+        ``100 CR_i/|θ_i|`` and ``100 I_i/|θ_i|`` [%] (inf where θ_i = 0 or CR_i = inf).
     correlation
-        Correlation matrix of the estimates from ``H⁻¹`` [-], shape (n_θ, n_θ).
+        Correlation matrix of the estimates from ``H⁻¹`` [-], shape (n_θ, n_θ) (the limit
+        of :mod:`flexflight.identify.accuracy` for unidentifiable parameters).
     drop_candidates
         Indices of the parameters with CR% > 20 or I% > 10: those with I% > 10 first, the
         most insensitive first, then the rest by decreasing CR% (the note's order).
+    unidentifiable
+        Indices of the parameters the data cannot determine (null directions of H).
+    identifiability
+        Which combinations are undetermined and what to do; "" when all are determined.
     """
 
     cramer_rao: FloatArray
@@ -315,9 +340,13 @@ class ParameterAccuracy:
     insensitivity_percent: FloatArray
     correlation: FloatArray
     drop_candidates: tuple[int, ...]
+    unidentifiable: tuple[int, ...]
+    identifiability: str
 
 
-def parameter_accuracy(jacobian: FloatArray, theta: FloatArray) -> ParameterAccuracy:
+def parameter_accuracy(
+    jacobian: FloatArray, theta: FloatArray, names: Sequence[str] | None = None
+) -> ParameterAccuracy:
     """Accuracy measures from the Jacobian of the weighted errors (``H = JᵣᵀJᵣ``).
 
     Parameters
@@ -326,18 +355,24 @@ def parameter_accuracy(jacobian: FloatArray, theta: FloatArray) -> ParameterAccu
         ∂r/∂θ of the weighted errors of :func:`cifer_residuals`, shape (n_r, n_θ).
     theta
         The estimate θ, shape (n_θ,).
+    names
+        The parameters, for the identifiability message; None: ``theta[i]``.
     """
+    theta = np.asarray(theta, dtype=float)
+    labels = tuple(names) if names is not None else tuple(f"theta[{i}]" for i in range(theta.size))
     hessian = jacobian.T @ jacobian
-    covariance = np.linalg.pinv(hessian)
-    variance = np.abs(np.diag(covariance))
-    cramer_rao = np.sqrt(variance)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        insensitivity = 1.0 / np.sqrt(np.diag(hessian))
-        magnitude = np.abs(theta)
-        cr_percent = np.where(magnitude > 0, 100.0 * cramer_rao / magnitude, np.inf)
-        i_percent = np.where(magnitude > 0, 100.0 * insensitivity / magnitude, np.inf)
-        correlation = covariance / np.sqrt(np.outer(variance, variance))
-    correlation = np.where(np.isfinite(correlation), correlation, 0.0)
+    accuracy = information_accuracy(hessian, labels, "parameter_accuracy")
+    cramer_rao = accuracy.cramer_rao
+    diagonal = np.diag(hessian)
+    magnitude = np.abs(theta)
+    insensitivity = np.full(theta.size, np.inf)
+    sensitive = diagonal > 0
+    insensitivity[sensitive] = 1.0 / np.sqrt(diagonal[sensitive])
+    cr_percent = np.full(theta.size, np.inf)
+    i_percent = np.full(theta.size, np.inf)
+    nonzero = magnitude > 0
+    cr_percent[nonzero] = 100.0 * cramer_rao[nonzero] / magnitude[nonzero]
+    i_percent[nonzero] = 100.0 * insensitivity[nonzero] / magnitude[nonzero]
     insensitive = i_percent > INSENSITIVITY_LIMIT
     flagged = insensitive | (cr_percent > CRAMER_RAO_LIMIT)
     order = sorted(
@@ -349,8 +384,10 @@ def parameter_accuracy(jacobian: FloatArray, theta: FloatArray) -> ParameterAccu
         cramer_rao_percent=cr_percent,
         insensitivity=insensitivity,
         insensitivity_percent=i_percent,
-        correlation=correlation,
+        correlation=accuracy.correlation,
         drop_candidates=tuple(order),
+        unidentifiable=accuracy.unidentifiable,
+        identifiability=accuracy.message,
     )
 
 
@@ -455,12 +492,12 @@ def fit_transfer_function(
         max_nfev=2000 * n_theta,
     )
     theta = solution.x
-    accuracy = parameter_accuracy(solution.jac, theta)
     names = (
         tuple(f"b{i}" for i in range(m, -1, -1))
         + tuple(f"a{i}" for i in range(n - 1, -1, -1))
         + (("tau",) if fit_delay else ())
     )
+    accuracy = parameter_accuracy(solution.jac, theta, names)
     numerator = np.array(theta[: m + 1])
     denominator = np.concatenate([[1.0], theta[m + 1 : m + 1 + n]])
     delay = float(theta[-1]) if fit_delay else 0.0
@@ -494,4 +531,6 @@ def fit_transfer_function(
         coherence=coherence,
         drop_candidates=tuple(names[i] for i in accuracy.drop_candidates),
         factors=factors,
+        unidentifiable=tuple(names[i] for i in accuracy.unidentifiable),
+        identifiability=accuracy.identifiability,
     )

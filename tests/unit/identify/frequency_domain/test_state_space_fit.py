@@ -10,6 +10,7 @@ are closed forms (J = 0 at the truth for exact data) and consistency with the Cr
 from __future__ import annotations
 
 import json
+import warnings
 
 import numpy as np
 import pytest
@@ -220,3 +221,30 @@ def test_reduction_stops_when_a_drop_moves_a_parameter_beyond_max_shift(
     assert "Cramér–Rao bounds" in bounded.reason
     assert bounded.rejected is not None
     assert bounded.rejected.average_cost - first.average_cost <= 2.0
+
+
+SCALE_NAMES = ("mu_q", "mu_de", "Phi_q", "Phi_az")
+"""η → cη scales μ_q, μ_δ by c and Φ_q, Φ_az by 1/c and leaves every response unchanged."""
+
+
+@pytest.mark.parametrize("pairs", [None, [("q", "elevator")]])
+def test_undetermined_parameters_are_named_with_infinite_bounds(
+    pairs: list[tuple[str, str]] | None,
+) -> None:
+    """Φ_az freed: the η scale is not determined (module docstring); fitting q alone, Φ_az
+    does not act at all (a zero column of Jᵣ, which a plain pseudo-inverse gives CR 0 %)."""
+    free = structure(TRUE).with_free([*TRUE, "Phi_az"])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        fit = fit_state_space(free, exact_frf(structure(TRUE)), pairs=pairs)
+    assert fit.cost < 1e-12
+    index = [fit.parameter_names.index(n) for n in SCALE_NAMES]
+    assert np.all(np.isposinf(fit.cramer_rao[index])), fit.cramer_rao
+    assert np.all(np.isposinf(fit.cramer_rao_percent[index]))
+    assert fit.unidentifiable == SCALE_NAMES
+    others = np.delete(fit.cramer_rao, index)
+    assert np.all(np.isfinite(others) & (others > 0))
+    assert not np.any(np.isnan(fit.correlation))
+    assert "Not identifiable" in fit.guidance()
+    summary = json.loads(json.dumps(fit.to_dict()))
+    assert summary["unidentifiable"] == list(SCALE_NAMES)

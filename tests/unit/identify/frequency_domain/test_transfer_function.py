@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import warnings
 
 import numpy as np
 import pytest
@@ -101,3 +102,26 @@ def test_guidance_flags_superfluous_numerator_term() -> None:
 def test_coherence_weight_values() -> None:
     assert coherence_weight(np.array(1.0)) == pytest.approx(0.9975, abs=1e-4)
     assert coherence_weight(np.array(0.6)) == pytest.approx(0.51, abs=0.01)
+
+
+def test_cancelling_pole_and_zero_are_named_unidentifiable_with_infinite_bounds() -> None:
+    """A 1/2 fit to exact 1st-order data: any common factor (s + c) fits, so b0, a1, a0 are
+    not determined (H is singular along ∂(b0, a1, a0)/∂c). Named, CR = CR% = inf, no warning."""
+    s = 1j * OMEGA
+    frf = make_frf(2.0 / (s + 1.5) * np.exp(-0.1 * s), OMEGA, coherence=0.9)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        fit = fit_transfer_function(frf, "beta", "rudder", 1, 2, (0.2, 8.0))
+    assert fit.cost < 1e-12
+    index = [fit.parameter_names.index(n) for n in ("b0", "a1", "a0")]
+    assert np.all(np.isposinf(fit.cramer_rao[index])), fit.cramer_rao
+    assert np.all(np.isposinf(fit.cramer_rao_percent[index]))
+    assert "All parameters have CR% <= 20" not in fit.guidance()
+    assert fit.unidentifiable == ("b0", "a1", "a0")
+    determined = [fit.parameter_names.index(n) for n in ("b1", "tau")]
+    assert np.all(np.isfinite(fit.cramer_rao[determined]))
+    assert set(fit.unidentifiable) <= set(fit.drop_candidates)
+    assert "Not identifiable" in fit.guidance() and "CR inf %" in fit.guidance()
+    summary = fit.to_dict()
+    assert summary["unidentifiable"] == ["b0", "a1", "a0"]
+    assert summary["parameters"]["a0"]["cramer_rao_percent"] == np.inf
