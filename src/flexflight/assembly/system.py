@@ -12,11 +12,12 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import NDArray
 
 from flexflight.assembly import kernel
 from flexflight.assembly.options import ModeSelection, ModeTreatment
 from flexflight.assembly.parameters import Parameters, active_modes, build_parameters
+from flexflight.core.arrays import read_only
 from flexflight.core.atmosphere import G0
 from flexflight.core.rigid_body import cross
 from flexflight.core.rotations import _atan2 as atan2
@@ -70,14 +71,6 @@ HORIZONTAL_POSITION: tuple[SignalSpec, ...] = (
 )
 DOWN_POSITION: SignalSpec = ("z_d", "m", "down position")
 ALTITUDE: SignalSpec = ("h", "m", "altitude")
-
-
-def read_only(value: ArrayLike) -> FloatArray:
-    """A read-only copy of ``value``, float (complex stays complex), for frozen results."""
-    array = np.asarray(value)
-    copy: FloatArray = array.astype(np.result_type(array.dtype, np.float64), copy=True)
-    copy.setflags(write=False)
-    return copy
 
 
 @dataclass(frozen=True)

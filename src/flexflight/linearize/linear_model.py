@@ -9,7 +9,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from flexflight.assembly.system import OperatingPoint, read_only
+from flexflight.assembly.system import OperatingPoint
+from flexflight.core.arrays import read_only
 from flexflight.errors import ModelError
 from flexflight.model.signals import Signal, SignalSet
 

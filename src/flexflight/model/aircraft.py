@@ -32,6 +32,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
+from flexflight.core.arrays import finite_array
 from flexflight.errors import ModelError
 
 FloatArray = NDArray[np.float64]
@@ -46,13 +47,7 @@ StationKind = Literal["pilot", "iru", "accelerometer", "passenger", "generic"]
 
 
 def _vector(value: object, size: int, what: str) -> FloatArray:
-    array = np.asarray(value, dtype=float)
-    if array.shape != (size,):
-        raise ModelError(f"{what}: expected {size} values, got shape {array.shape}")
-    if not np.all(np.isfinite(array)):
-        raise ModelError(f"{what}: values must be finite, got {array}")
-    array.setflags(write=False)
-    return array
+    return finite_array(value, (size,), what)
 
 
 def _positive(value: float, what: str) -> None:

@@ -31,6 +31,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
+from flexflight.core.arrays import finite_array
 from flexflight.errors import ModelError
 
 FloatArray = NDArray[np.float64]
@@ -38,14 +39,7 @@ Orientation = Literal["horizontal", "vertical"]
 
 
 def _per_node(value: FloatArray, n_nodes: int, what: str) -> FloatArray:
-    array = np.asarray(value, dtype=float)
-    if array.shape != (n_nodes,):
-        raise ModelError(f"{what}: expected one value per node ({n_nodes}), got {array.shape}")
-    if not np.all(np.isfinite(array)):
-        raise ModelError(f"{what}: values must be finite")
-    array = array.copy()
-    array.setflags(write=False)
-    return array
+    return finite_array(value, (n_nodes,), f"{what} (one value per node)")
 
 
 @dataclass(frozen=True)

@@ -38,6 +38,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
+from flexflight.core.arrays import finite_array
 from flexflight.errors import ModelError
 from flexflight.model.aircraft import Provenance, StationKind
 
@@ -64,13 +65,7 @@ JOINT_TOLERANCE = 1e-9
 
 def _array(value: object, shape: tuple[int, ...], what: str) -> FloatArray:
     """A read-only finite float array of ``shape``."""
-    array = np.array(value, dtype=float)
-    if array.shape != shape:
-        raise ModelError(f"{what}: expected shape {shape}, got {array.shape}")
-    if not np.all(np.isfinite(array)):
-        raise ModelError(f"{what}: values must be finite")
-    array.setflags(write=False)
-    return array
+    return finite_array(value, shape, what)
 
 
 def _positive(value: float, what: str) -> None:

@@ -39,8 +39,9 @@ not reported.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from types import MappingProxyType
 from typing import Any
 
 import numpy as np
@@ -50,6 +51,7 @@ from numpy.typing import NDArray
 
 from flexflight.analysis.stability.modes import modes
 from flexflight.core import modal_assurance
+from flexflight.core.arrays import read_only
 from flexflight.errors import ModelError
 from flexflight.io.json_values import json_value
 from flexflight.linearize.linear_model import LinearModel
@@ -103,10 +105,15 @@ class TrackedSweep:
     eigenvalues: ComplexArray
     labels: tuple[str, ...]
     basis: tuple[str, ...]
-    diagnostics: dict[str, Any]
+    diagnostics: Mapping[str, Any]
     rows: tuple[int, ...] = field(repr=False)
     all_eigenvalues: ComplexArray = field(repr=False)
     vectors: ComplexArray = field(repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        for name in ("parameter", "eigenvalues", "all_eigenvalues", "vectors"):
+            object.__setattr__(self, name, read_only(getattr(self, name)))
+        object.__setattr__(self, "diagnostics", MappingProxyType(dict(self.diagnostics)))
     scale: FloatArray = field(repr=False)
     basis_indices: tuple[int, ...] = field(repr=False)
     continuity_weight: float = 1.0

@@ -30,8 +30,9 @@ root.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
+from types import MappingProxyType
 from typing import Any
 
 import numpy as np
@@ -43,6 +44,7 @@ from flexflight.analysis.stability.onset import Onset as Onset
 from flexflight.analysis.stability.onset import OnsetType as OnsetType
 from flexflight.analysis.stability.onset import refine_crossing
 from flexflight.assembly.system import OperatingPoint, System, build_system
+from flexflight.core.arrays import read_only
 from flexflight.errors import ModelError
 from flexflight.io.json_values import json_value
 from flexflight.linearize import LinearModel, linearize_many
@@ -97,8 +99,13 @@ class FlutterResult:
     mass_case: str
     altitude: float
     retrim: bool
-    diagnostics: dict[str, Any]
+    diagnostics: Mapping[str, Any]
     tracking: TrackedSweep = field(repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "speeds", read_only(self.speeds))
+        object.__setattr__(self, "eigenvalues", read_only(self.eigenvalues))
+        object.__setattr__(self, "diagnostics", MappingProxyType(dict(self.diagnostics)))
 
     @property
     def frequencies(self) -> FloatArray:
@@ -177,6 +184,10 @@ class FlutterBoundary:
     frequencies: FloatArray
     modes: tuple[str, ...]
     results: tuple[FlutterResult, ...] = field(repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        for name in ("altitudes", "speeds", "frequencies"):
+            object.__setattr__(self, name, read_only(getattr(self, name)))
 
     def to_dict(self) -> dict[str, object]:
         """JSON-ready dict: ``altitudes``, ``speeds``, ``frequencies`` (null: none), ``modes``."""

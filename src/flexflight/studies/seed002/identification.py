@@ -463,8 +463,14 @@ def modal_table(fit: StateSpaceFit, truth: WideBodyModes) -> tuple[ModalFigure, 
     values = modal_figures(structure, np.vstack([theta, theta + shifts, theta - shifts]))
     n = theta.size
     gradient = (values[1 : n + 1] - values[n + 1 :]) / (2.0 * step[:, None])
-    covariance = fit.correlation * np.outer(fit.cramer_rao, fit.cramer_rao)
-    bounds = np.sqrt(np.einsum("if,ij,jf->f", gradient, covariance, gradient))
+    # the identifiable block propagates; a figure that moves with an unidentifiable
+    # parameter (infinite bound) has an infinite bound itself
+    known = np.isfinite(fit.cramer_rao)
+    covariance = fit.correlation[np.ix_(known, known)] * np.outer(
+        fit.cramer_rao[known], fit.cramer_rao[known]
+    )
+    bounds = np.sqrt(np.einsum("if,ij,jf->f", gradient[known], covariance, gradient[known]))
+    bounds[np.any(gradient[~known] != 0.0, axis=0)] = np.inf
     reference = {
         "spiral_pole": truth.spiral_pole,
         "zeta_dr": truth.zeta_dr,

@@ -176,3 +176,14 @@ def test_cli_table_and_bad_speeds():
     assert "elastic mode1" in result.stdout and "flutter" in result.stdout
     bad = runner.invoke(app, ["flutter", "mAEWing1", "--speeds", "40:30:11"])
     assert bad.exit_code != 0 and "START < STOP" in str(bad.exception)
+
+
+def test_results_are_read_only(sweep):
+    with pytest.raises(ValueError, match="read-only"):
+        sweep.speeds[0] = 0.0
+    with pytest.raises(ValueError, match="read-only"):
+        sweep.eigenvalues[0, 0] = 0.0
+    with pytest.raises(ValueError, match="read-only"):
+        sweep.tracking.vectors[0, 0, 0] = 0.0
+    with pytest.raises(TypeError):
+        sweep.diagnostics["points"] = 0  # type: ignore[index]
