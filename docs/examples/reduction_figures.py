@@ -14,7 +14,11 @@ import control
 import numpy as np
 
 from flexflight import catalog
-from flexflight.analysis.response.frequency import factorize, frequency_response
+from flexflight.analysis.response.frequency import (
+    factorize,
+    frequency_response,
+    frequency_responses,
+)
 from flexflight.analysis.response.reduction import (
     compare,
     derivative_table,
@@ -83,10 +87,8 @@ def reduction() -> None:
         )
         save_figure(
             bode_overlay(
-                models,
-                surface,
+                frequency_responses(models, surface, outputs, np.logspace(-1.0, 2.5, 400)),
                 outputs,
-                np.logspace(-1.0, 2.5, 400),
                 title=title,
                 band=(band[0], band[-1]),
             ),
@@ -105,10 +107,8 @@ def frequency() -> None:
         }
         save_figure(
             bode_overlay(
-                models,
-                surface,
+                frequency_responses(models, surface, outputs, np.logspace(-1.0, 2.7, 500)),
                 outputs,
-                np.logspace(-1.0, 2.7, 500),
                 title=f"{name}, {speed:g} m/s, {altitude:g} m",
             ),
             FIGURES / f"{key}_bode_overlay",

@@ -18,6 +18,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from flexflight import catalog
+from flexflight.analysis.response.frequency import frequency_responses
 from flexflight.analysis.stability.modes import modes
 from flexflight.assembly.options import ModeSelection
 from flexflight.assembly.system import build_system
@@ -89,10 +90,10 @@ def main() -> None:
     }
     save_figure(
         bode_overlay(
-            overlay,
-            "elevator",
+            frequency_responses(
+                overlay, "elevator", ["q", "nz_pilot"], np.logspace(-1.0, 2.0, 500)
+            ),
             ["q", "nz_pilot"],
-            np.logspace(-1.0, 2.0, 500),
             title="waszak-schmidt, 200.6 m/s, 1524 m: lowering the first modal frequency",
         ),
         FIGURES / "ws_first_mode_bode",

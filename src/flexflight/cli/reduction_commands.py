@@ -105,7 +105,7 @@ def freqresp(
         from flexflight.report.plots import save_figure
 
         written = save_figure(
-            bode_overlay({aircraft: model}, name, outputs, omega, title=where), plot
+            bode_overlay({aircraft: response}, outputs, title=where), plot
         )
     else:
         written = []
@@ -162,6 +162,7 @@ def reduce(
     import numpy as np
     from rich.table import Table
 
+    from flexflight.analysis.response.frequency import frequency_responses
     from flexflight.analysis.response.reduction import (
         compare,
         derivative_table,
@@ -200,7 +201,12 @@ def reduce(
             for label, model in models.items()
         }
         written = save_figure(
-            bode_overlay(models, name, outputs, wide, title=where, band=(omega[0], omega[-1])),
+            bode_overlay(
+                frequency_responses(models, name, outputs, wide),
+                outputs,
+                title=where,
+                band=(omega[0], omega[-1]),
+            ),
             plot.with_name(f"{plot.name}_bode"),
         ) + save_figure(
             step_comparison(steps, outputs, title=f"{where}: step of −1 {name}"),

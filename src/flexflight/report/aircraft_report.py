@@ -8,8 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
-import numpy as np
-
+from flexflight.analysis.response.frequency import FrequencyResponse
 from flexflight.analysis.response.reduction import DerivativeTable, StepResponse
 from flexflight.analysis.stability.flutter import FlutterResult
 from flexflight.analysis.stability.modes import ModalResult
@@ -22,9 +21,6 @@ from flexflight.report.html import Section, Table
 from flexflight.report.plots import bode, eigenvalue_map, time_histories
 from flexflight.simulate import TimeHistory
 from flexflight.trim import TrimPoint
-
-BODE_FREQUENCIES = np.logspace(-1, 2.5, 500)
-"""Frequency grid of the report's Bode diagrams [rad/s]."""
 
 
 def summary_section(aircraft: Aircraft, mass_case: str) -> Section:
@@ -98,15 +94,15 @@ def modes_section(
 
 
 def frequency_section(
-    models: Mapping[str, LinearModel], pitch: str, nz: str, where: str
+    responses: Mapping[str, FrequencyResponse], pitch: str, nz: str, where: str
 ) -> Section:
     """Bode diagrams of q and the load factor ``nz`` for the pitch control ``pitch``."""
     return Section(
         f"Frequency response {pitch} to q and {nz}",
         (f"Bode diagrams of the linear models at {where}.",),
         figures=(
-            bode(dict(models), pitch, "q", BODE_FREQUENCIES, title=f"q / {pitch}, {where}"),
-            bode(dict(models), pitch, nz, BODE_FREQUENCIES, title=f"{nz} / {pitch}"),
+            bode(responses, "q", title=f"q / {pitch}, {where}"),
+            bode(responses, nz, title=f"{nz} / {pitch}"),
         ),
     )
 

@@ -11,21 +11,17 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 from matplotlib.figure import Figure
-from numpy.typing import ArrayLike
 
-from flexflight.analysis.response.frequency import frequency_response
+from flexflight.analysis.response.frequency import FrequencyResponse
 from flexflight.analysis.response.reduction import StepResponse
 from flexflight.analysis.stability.root_locus import RootLocus
 from flexflight.errors import ModelError
-from flexflight.linearize import LinearModel
 from flexflight.report.canvas import new_figure
 
 
 def bode_overlay(
-    models: Mapping[str, LinearModel],
-    input: str,
+    responses: Mapping[str, FrequencyResponse],
     outputs: Sequence[str],
-    frequencies: ArrayLike,
     *,
     title: str,
     band: tuple[float, float] | None = None,
@@ -34,14 +30,12 @@ def bode_overlay(
 
     Parameters
     ----------
-    models
-        Linear models by legend label.
-    input
-        Input name (``"elevator"``).
+    responses
+        Frequency responses of one input by legend label (e.g. from
+        :func:`flexflight.analysis.response.frequency.frequency_responses`), drawn against ω
+        [rad/s] on a log axis.
     outputs
         Output names (``["q", "nz_pilot"]``).
-    frequencies
-        Angular frequencies ω [rad/s], positive, 1-D; drawn on a log axis.
     title
         Figure title (name the aircraft and the flight condition).
     band
@@ -54,26 +48,23 @@ def bode_overlay(
         Row 0: magnitude [dB re 1 output unit per input unit]; row 1:
         unwrapped phase [deg]; axes in row-major order.
     """
-    omega = np.asarray(frequencies, dtype=float)
-    if omega.ndim != 1 or np.any(omega <= 0):
-        raise ModelError("bode frequencies must be a 1-D array of positive values [rad/s]")
-    if not models or not outputs:
-        raise ModelError("bode_overlay needs at least one model and one output")
-    responses = {
-        label: frequency_response(model, input, list(outputs), frequencies=omega)
-        for label, model in models.items()
-    }
+    if not responses or not outputs:
+        raise ModelError("bode_overlay needs at least one response and one output")
+    if any(np.any(r.frequencies <= 0) for r in responses.values()):
+        raise ModelError("bode frequencies must be positive [rad/s]: they are drawn on a log axis")
     fig = new_figure(4.0 + 4.0 * len(outputs), 6.0)
     axes = fig.subplots(2, len(outputs), squeeze=False, sharex=True)
     first = next(iter(responses.values()))
     ratio_of = {s.name: s.unit for s in first.outputs}
-    input_unit = first.inputs.signals[0].unit
+    input, input_unit = first.inputs.names[0], first.inputs.signals[0].unit
+    omega = first.frequencies
     for column, output in enumerate(outputs):
         ax_mag, ax_phase = axes[0, column], axes[1, column]
         for label, response in responses.items():
             k = response.outputs.index(output)
-            ax_mag.semilogx(omega, response.magnitude_db()[k, 0], label=label)
-            ax_phase.semilogx(omega, response.phase_deg()[k, 0], label=label)
+            w = response.frequencies
+            ax_mag.semilogx(w, response.magnitude_db()[k, 0], label=label)
+            ax_phase.semilogx(w, response.phase_deg()[k, 0], label=label)
         ratio = f"{ratio_of[output]} per {input_unit}"
         ax_mag.set_ylabel(f"|{output}/{input}| [dB re 1 {ratio}]")
         ax_phase.set_ylabel(f"phase of {output}/{input} [deg]")

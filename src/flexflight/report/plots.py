@@ -21,8 +21,8 @@ from typing import Any
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
-from numpy.typing import ArrayLike
 
+from flexflight.analysis.response.frequency import FrequencyResponse
 from flexflight.errors import ModelError
 from flexflight.linearize import LinearModel
 from flexflight.model.signals import SignalSet
@@ -84,26 +84,22 @@ def time_histories(
 
 
 def bode(
-    models: Mapping[str, LinearModel],
-    input: str,
+    responses: Mapping[str, FrequencyResponse],
     output: str,
-    frequencies: ArrayLike,
     *,
     title: str,
 ) -> Figure:
     """Bode diagram of one input-output pair for several models.
 
-    The responses come from :func:`flexflight.analysis.response.frequency.frequency_response`;
-    this is :func:`flexflight.report.frequency_plots.bode_overlay` with one output.
+    This is :func:`flexflight.report.frequency_plots.bode_overlay` with one output.
 
     Parameters
     ----------
-    models
-        Linear models by legend label.
-    input, output
-        Signal names (e.g. ``"elevator"``, ``"q"``).
-    frequencies
-        Angular frequencies ω [rad/s], positive, 1-D; drawn on a log axis.
+    responses
+        Frequency responses of one input by legend label (e.g. from
+        :func:`flexflight.analysis.response.frequency.frequency_responses`).
+    output
+        Output name (e.g. ``"q"``).
     title
         Figure title (name the aircraft and the flight condition).
 
@@ -113,7 +109,7 @@ def bode(
         Magnitude [dB re 1 output unit per input unit] above, unwrapped phase
         [deg] below.
     """
-    return bode_overlay(models, input, [output], frequencies, title=title)
+    return bode_overlay(responses, [output], title=title)
 
 
 def eigenvalue_map(

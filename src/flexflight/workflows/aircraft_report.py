@@ -12,6 +12,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from flexflight.analysis.response.frequency import frequency_responses
 from flexflight.analysis.response.reduction import (
     StepResponse,
     derivative_table,
@@ -39,6 +40,8 @@ VARIANTS = {
 }
 DOUBLET = (np.deg2rad(1.0), 1.0, 0.5)
 """Pitch doublet: amplitude [rad], start [s], half-width [s]."""
+BODE_FREQUENCIES = np.logspace(-1, 2.5, 500)
+"""Frequency grid of the report's Bode diagrams [rad/s]."""
 FLUTTER_POINTS = 121
 """Speeds of the flutter sweep."""
 
@@ -91,7 +94,9 @@ def aircraft_report(
         render.summary_section(aircraft, systems[full].mass_case),
         render.trim_section(trims),
         render.modes_section(results, models, where),
-        render.frequency_section(models, pitch, nz, where),
+        render.frequency_section(
+            frequency_responses(models, pitch, ["q", nz], BODE_FREQUENCIES), pitch, nz, where
+        ),
         render.doublet_section(
             histories,
             pitch,

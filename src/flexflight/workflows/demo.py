@@ -28,6 +28,7 @@ import numpy as np
 
 from flexflight import catalog
 from flexflight.analysis import modes
+from flexflight.analysis.response.frequency import frequency_responses
 from flexflight.assembly.options import ModeSelection
 from flexflight.assembly.system import build_system
 from flexflight.io.results import atomic_write
@@ -222,10 +223,8 @@ def run_case(case: DemoCase, out: Path) -> CaseResult:
             title=f"{where}: ±1 deg {case.pitch_input} doublet",
         ),
         "pitch_bode": bode(
-            models,
-            case.pitch_input,
+            frequency_responses(models, case.pitch_input, ["q"], BODE_FREQUENCIES),
             "q",
-            BODE_FREQUENCIES,
             title=f"{where}: pitch rate q / {case.pitch_input}",
         ),
         "eigenvalues": eigenvalue_map(models, title=f"{where}: eigenvalues"),

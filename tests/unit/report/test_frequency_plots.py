@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from flexflight.analysis.response.frequency import frequency_response
+from flexflight.analysis.response.frequency import frequency_response, frequency_responses
 from flexflight.analysis.response.reduction import step_response
 from flexflight.analysis.stability.root_locus import root_locus
 from flexflight.errors import ModelError
@@ -30,14 +30,15 @@ def _oscillator(zeta: float) -> LinearModel:
 def test_bode_overlay_has_a_magnitude_and_phase_axis_per_output() -> None:
     omega = np.logspace(-1, 2, 50)
     models = {"a": _oscillator(0.1), "b": _oscillator(0.5)}
-    fig = bode_overlay(models, "u", ["y", "y_dot"], omega, title="T", band=(0.1, 1.0))
+    responses = frequency_responses(models, "u", ["y", "y_dot"], omega)
+    fig = bode_overlay(responses, ["y", "y_dot"], title="T", band=(0.1, 1.0))
     axes = fig.get_axes()
     assert len(axes) == 4  # row-major: |y|, |y_dot|, ∠y, ∠y_dot
     expected = frequency_response(models["b"], "u", "y_dot", frequencies=omega).magnitude_db()
     np.testing.assert_allclose(axes[1].get_lines()[1].get_ydata(), expected[0, 0])
     assert axes[1].get_ylabel() == "|y_dot/u| [dB re 1 rad/s per rad]"
     with pytest.raises(ModelError, match="positive"):
-        bode_overlay(models, "u", ["y"], [0.0, 1.0], title="T")
+        bode_overlay(frequency_responses(models, "u", ["y"], [-1.0, 1.0]), ["y"], title="T")
 
 
 def test_step_comparison_draws_each_response_per_unit_step() -> None:

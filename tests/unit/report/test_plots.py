@@ -10,7 +10,7 @@ import pytest
 from matplotlib.figure import Figure
 
 from flexflight import catalog
-from flexflight.analysis.response.frequency import frequency_response
+from flexflight.analysis.response.frequency import frequency_response, frequency_responses
 from flexflight.assembly.options import ModeSelection
 from flexflight.assembly.system import build_system
 from flexflight.errors import ModelError
@@ -61,7 +61,7 @@ def test_time_histories_one_axis_per_signal_with_units() -> None:
 
 
 def test_bode_draws_magnitude_in_db_and_unwrapped_phase(geri: LinearModel) -> None:
-    fig = bode({"dynamic": geri}, "midboard", "q", OMEGA, title="T")
+    fig = bode(frequency_responses({"dynamic": geri}, "midboard", ["q"], OMEGA), "q", title="T")
     ax_mag, ax_phase = fig.get_axes()
     response = frequency_response(geri, "midboard", "q", frequencies=OMEGA).of("q", "midboard")
     np.testing.assert_allclose(ax_mag.get_lines()[0].get_ydata(), 20 * np.log10(abs(response)))
@@ -70,7 +70,7 @@ def test_bode_draws_magnitude_in_db_and_unwrapped_phase(geri: LinearModel) -> No
     assert ax_mag.get_xscale() == "log"
     assert "rad/s per rad" in ax_mag.get_ylabel()
     with pytest.raises(ModelError, match="positive"):
-        bode({"dynamic": geri}, "midboard", "q", [0.0, 1.0], title="T")
+        bode(frequency_responses({"dynamic": geri}, "midboard", ["q"], [-1.0, 1.0]), "q", title="T")
 
 
 def test_eigenvalue_map_plots_every_eigenvalue_or_only_those_in_the_limit(

@@ -22,6 +22,7 @@ second-order factor s² + 2ζωs + ω².
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -177,6 +178,20 @@ def frequency_response(
         method=method,
     )
 
+
+
+def frequency_responses(
+    models: Mapping[str, LinearModel],
+    input: str,
+    outputs: Sequence[str],
+    frequencies: ArrayLike,
+) -> dict[str, FrequencyResponse]:
+    """:func:`frequency_response` of one input to ``outputs`` for several models, by label
+    (the curves of one Bode overlay); ``frequencies`` ω [rad/s]."""
+    return {
+        label: frequency_response(model, input, list(outputs), frequencies=frequencies)
+        for label, model in models.items()
+    }
 
 def connected_states(model: LinearModel, input: str, output: str) -> list[str]:
     """States that ``input`` can reach and that can reach ``output``, by the sparsity of A, B, C.
