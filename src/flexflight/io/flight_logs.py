@@ -10,6 +10,7 @@ the file has.
 from __future__ import annotations
 
 import os
+import re
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -20,7 +21,7 @@ import xarray as xr
 
 from flexflight.errors import FlexflightError
 from flexflight.io.results import atomic_write
-from flexflight.io.units import DIMENSIONS, UnitsError, to_si
+from flexflight.io.units import DIMENSIONLESS, DIMENSIONS, UnitsError, to_si
 from flexflight.model.flight_data import FlightData, Maneuver
 
 PathLike = str | os.PathLike[str]
@@ -33,22 +34,37 @@ class FlightLogError(FlexflightError, ValueError):
     """A flight log lacks a channel, has a bad unit or inconsistent data; names the file."""
 
 
-def si_factor(unit: str) -> tuple[float, str]:
-    """Factor to SI and SI unit text of a unit expression (``"ft"`` → ``(0.3048, "m")``).
+GRAVITY_UNITS = ("g", "G")
+"""Unit texts that mean standard gravity (9.80665 m/s²) in a flight log, as accelerometers
+and load factors are logged, not grams."""
+_ANGLE_WORD = re.compile(r"rad|deg|degree|arcmin|arcsec|rev|turn|grad")
 
-    The dimension is the first of :data:`flexflight.io.units.DIMENSIONS` the unit has;
-    ``"-"`` and ``""`` mean dimensionless.
+
+def si_factor(unit: str) -> tuple[float, str]:
+    """Factor to SI and SI unit text of a flight-log unit (``"ft"`` → ``(0.3048, "m")``).
+
+    The dimension is the first of :data:`flexflight.io.units.DIMENSIONS` the unit has.
+    ``"-"``, ``"1"`` and ``""`` mean dimensionless; ``"g"`` is standard gravity (an
+    acceleration, :data:`GRAVITY_UNITS`); a dimensionless unit that names no angle (``"%"``)
+    is a plain number, not an angle.
 
     Raises
     ------
     UnitsError
         If the unit is none of the known dimensions.
     """
-    if unit.strip() in ("", "-", "1"):
+    text = unit.strip()
+    if text in ("", "-", "1"):
         return 1.0, "-"
-    for dimension in DIMENSIONS.values():
+    if text in GRAVITY_UNITS:
+        text = "g_0"
+    dimensions = list(DIMENSIONS.values())
+    if not _ANGLE_WORD.search(text):  # pint counts radians as dimensionless: plain first
+        dimensions.sort(key=lambda d: d is not DIMENSIONLESS)
+    for dimension in dimensions:
         try:
-            return to_si(1.0, dimension, unit), dimension.si
+            factor = to_si(1.0, dimension, text)
+            return factor, "-" if dimension is DIMENSIONLESS else dimension.si
         except UnitsError:
             continue
     raise UnitsError(unit, "a unit of a known dimension (" + ", ".join(DIMENSIONS) + ")")

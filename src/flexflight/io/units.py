@@ -81,13 +81,19 @@ TIME = Dimension("time", "s", "a time (s, min)", "{time}")
 FREQUENCY = Dimension("frequency", "1/s", "a frequency (rad/s, Hz, 1/s)", "rad/{time}")
 ANGULAR_RATE = Dimension("angular_rate", "1/s", "an angular rate (rad/s, deg/s)", "{angle}/{time}")
 SPEED = Dimension("speed", "m/s", "a speed (m/s, kt, ft/s)", "{length}/{time}")
+ACCELERATION = Dimension(
+    "acceleration", "m/s^2", "an acceleration (m/s^2, ft/s^2, g_0)", "{length}/{time}^2"
+)
+PRESSURE = Dimension(
+    "pressure", "Pa", "a pressure (Pa, hPa, psi, lbf/ft^2)", "{force}/({length})^2"
+)
 DIMENSIONLESS = Dimension("dimensionless", "1", "a plain number", "1")
 
 DIMENSIONS = {
     dimension.name: dimension
     for dimension in (
         LENGTH, AREA, MASS, FORCE, INERTIA, ANGLE, INVERSE_ANGLE,
-        TIME, FREQUENCY, ANGULAR_RATE, SPEED, DIMENSIONLESS,
+        TIME, FREQUENCY, ANGULAR_RATE, SPEED, ACCELERATION, PRESSURE, DIMENSIONLESS,
     )
 }  # fmt: skip
 

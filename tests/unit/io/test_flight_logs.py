@@ -82,3 +82,15 @@ def test_flight_data_validation() -> None:
     data = FlightData(TIMES, {"x": TIMES}, {"x": "m"})
     with pytest.raises(ModelError, match=r"available: \['x'\]"):
         data.channel("y")
+
+
+def test_log_units_of_accelerometers_air_data_and_percent() -> None:
+    # flight-test logs give accelerations in g (standard gravity, 9.80665 m/s², not grams),
+    # ft/s² or m/s²; '%' is a plain number, not an angle
+    assert si_factor("g") == (pytest.approx(9.80665), "m/s^2")
+    assert si_factor("G") == (pytest.approx(9.80665), "m/s^2")
+    assert si_factor("ft/s^2") == (pytest.approx(0.3048), "m/s^2")
+    assert si_factor("%") == (pytest.approx(0.01), "-")
+    assert si_factor("hPa") == (pytest.approx(100.0), "Pa")
+    assert si_factor("deg") == (pytest.approx(np.pi / 180), "rad")
+    assert si_factor("kg") == (1.0, "kg")  # only a bare g means gravity
