@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import os
 import tempfile
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from pathlib import Path
 
 import pandas as pd
@@ -12,29 +12,38 @@ import xarray as xr
 
 
 def atomic_write(path: str | os.PathLike[str], write: Callable[[Path], object]) -> Path:
-    """Call ``write(tmp)`` on a temporary file beside ``path``, then rename it into place.
+    """Call ``write(tmp)`` on a temporary file beside ``path``, then rename it into place
+    (:func:`atomic_write_all` with one file)."""
+    return atomic_write_all({Path(path): write})[0]
 
-    The temporary file is synced before the rename, so a failure at any point
-    leaves either the old file or none, never a partial one; the temporary
-    file is removed. An existing file keeps its permissions; a new one gets
-    the usual ``0666 & ~umask``.
+
+def atomic_write_all(writes: Mapping[Path, Callable[[Path], object]]) -> list[Path]:
+    """Write a set of files together: ``write(tmp)`` for each target on a temporary file
+    beside it, then every temporary file renamed into place.
+
+    The temporary files are synced before the renames, so a failure while writing leaves the
+    old files or none, never a partial file or a partial set; the temporary files are
+    removed. An existing file keeps its permissions; a new one gets the usual
+    ``0666 & ~umask``. Returns the targets in the order given.
     """
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    mode = target.stat().st_mode & 0o7777 if target.exists() else 0o666 & ~_umask()
-    fd, name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
-    os.close(fd)
-    tmp = Path(name)
+    temporaries: dict[Path, Path] = {}
     try:
-        write(tmp)
-        with open(tmp, "rb") as handle:
-            os.fsync(handle.fileno())
-        os.chmod(tmp, mode)
-        os.replace(tmp, target)
+        for target, write in writes.items():
+            target.parent.mkdir(parents=True, exist_ok=True)
+            fd, name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+            os.close(fd)
+            temporaries[target] = Path(name)
+            write(temporaries[target])
+            with open(temporaries[target], "rb") as handle:
+                os.fsync(handle.fileno())
+            mode = target.stat().st_mode & 0o7777 if target.exists() else 0o666 & ~_umask()
+            os.chmod(temporaries[target], mode)
+        for target, tmp in temporaries.items():
+            os.replace(tmp, target)
     finally:
-        if tmp.exists():
-            tmp.unlink()
-    return target
+        for tmp in temporaries.values():
+            tmp.unlink(missing_ok=True)
+    return list(writes)
 
 
 def _umask() -> int:

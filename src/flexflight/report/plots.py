@@ -12,8 +12,8 @@ frequencies in rad/s.
 
 from __future__ import annotations
 
+import functools
 import os
-import tempfile
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -24,6 +24,7 @@ from matplotlib.figure import Figure
 
 from flexflight.analysis.response.frequency import FrequencyResponse
 from flexflight.errors import ModelError
+from flexflight.io.results import atomic_write_all
 from flexflight.linearize import LinearModel
 from flexflight.model.signals import SignalSet
 from flexflight.report.canvas import stacked_axes
@@ -237,18 +238,14 @@ def save_figure(fig: Figure, path_without_suffix: str | os.PathLike[str]) -> lis
         The written files, PNG first.
     """
     stem = Path(path_without_suffix)
-    stem.parent.mkdir(parents=True, exist_ok=True)
     targets = [stem.with_name(f"{stem.name}.{fmt}") for fmt in FIGURE_FORMATS]
-    temporaries: list[Path] = []
-    try:
-        for fmt, target in zip(FIGURE_FORMATS, targets, strict=True):
-            fd, name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=stem.parent)
-            os.close(fd)
-            temporaries.append(Path(name))
-            fig.savefig(temporaries[-1], format=fmt, dpi=_DPI)
-        for tmp, target in zip(temporaries, targets, strict=True):
-            os.replace(tmp, target)
-    finally:
-        for tmp in temporaries:
-            tmp.unlink(missing_ok=True)
-    return targets
+    return atomic_write_all(
+        {
+            target: functools.partial(_render, fig, fmt)
+            for fmt, target in zip(FIGURE_FORMATS, targets, strict=True)
+        }
+    )
+
+
+def _render(fig: Figure, fmt: str, path: Path) -> None:
+    fig.savefig(path, format=fmt, dpi=_DPI)

@@ -3,6 +3,7 @@ tests/unit/analysis/test_frequency.py, where it now lives)."""
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -96,6 +97,9 @@ def test_save_figure_writes_png_and_svg(tmp_path: Path) -> None:
     assert paths[0].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "<svg" in paths[1].read_text()
     assert sorted(p.name for p in (tmp_path / "sub").iterdir()) == ["line.png", "line.svg"]
+    umask = os.umask(0)
+    os.umask(umask)
+    assert all(p.stat().st_mode & 0o777 == 0o666 & ~umask for p in paths)  # not 0600
 
 
 @pytest.mark.parametrize("failing", ["png", "svg"])
