@@ -10,7 +10,6 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
-from rich.console import Console
 
 from flexflight.cli.common import (
     AircraftArg,
@@ -22,6 +21,7 @@ from flexflight.cli.common import (
     app,
     console,
     emit,
+    error_console,
     level_condition,
 )
 from flexflight.cli.log_options import (
@@ -41,7 +41,6 @@ if TYPE_CHECKING:
     from flexflight.report.html import Section
     from flexflight.studies.seed000.mode_buildup import BuildupResult
 
-progress_console = Console(stderr=True)
 
 
 @app.command()
@@ -107,7 +106,7 @@ def buildup(
         fitted_outputs=names(fitted, "--fitted") if fitted else None,
         dynamic=dynamic,
         compiled=compiled,
-        progress=lambda message: progress_console.print(message),
+        progress=lambda message: error_console.print(message),
     )
     summary = _summary(result)
     sections = [_section(result, out is not None or plot is not None)]

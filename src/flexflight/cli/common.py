@@ -31,8 +31,9 @@ Every command takes the aircraft (catalog name or file), --mass-case,
 
 # plain click help: rich help formatting imports markdown-it and doubles the start-up time
 app = typer.Typer(add_completion=False, no_args_is_help=True, help=HELP, rich_markup_mode=None)
-console = Console()
-error_console = Console(stderr=True)
+# data and messages are printed as they are: no rich markup ("[unit]" stays), no emoji codes
+console = Console(markup=False, emoji=False, highlight=False)
+error_console = Console(stderr=True, markup=False, emoji=False, highlight=False)
 
 AircraftArg = Annotated[str, typer.Argument(help="catalog name or aircraft file (.yaml)")]
 MassCase = Annotated[str | None, typer.Option("--mass-case", help="mass case name")]

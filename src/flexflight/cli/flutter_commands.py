@@ -126,7 +126,7 @@ def _print(result: FlutterResult) -> None:
 
     trim = "re-trimmed" if result.retrim else "fixed trim"
     console.print(
-        f"[bold]{result.aircraft}[/bold] ({result.mass_case}), {result.altitude:.1f} m, "
+        f"{result.aircraft} ({result.mass_case}), {result.altitude:.1f} m, "
         f"{result.speeds[0]:.3f} to {result.speeds[-1]:.3f} m/s, {result.speeds.size} points, "
         f"{trim}"
     )

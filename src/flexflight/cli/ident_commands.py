@@ -376,7 +376,7 @@ def _print(summary: dict[str, Any], frf: EstimatedFrequencyResponse) -> None:
         oe = summary["output_error"]
         console.print(f"output error: {oe['iterations']} iterations, {oe['message']}")
     for warning in frf.warnings:
-        console.print(f"[yellow]warning:[/yellow] {warning}")
+        console.print(f"warning: {warning}", style="yellow")
     if "report" in summary:
         console.print(f"wrote {summary['report']}")
 

@@ -78,7 +78,7 @@ def info(aircraft: AircraftArg, as_json: Json = False) -> None:
     if as_json:
         emit(data)
         return
-    console.print(f"[bold]{ac.name}[/bold]: {ac.description}\nsource: {ac.provenance.source}")
+    console.print(f"{ac.name}: {ac.description}\nsource: {ac.provenance.source}")
     for key in ("mass_cases", "controls", "engines", "stations"):
         console.print(f"{key}: {data[key]}")
     table = Table("mode", "frequency [rad/s]", "damping", "symmetry")
@@ -287,12 +287,12 @@ register_commands()
 
 def main() -> None:
     """Entry point with clean error messages instead of tracebacks."""
-    from rich.markup import escape
+    from rich.text import Text
 
     try:
         app()
     except FlexflightError as error:  # one line: the message unwrapped, not read as markup
-        error_console.print(f"[red]error:[/red] {escape(str(error))}", soft_wrap=True)
+        error_console.print(Text.assemble(("error:", "red"), f" {error}"), soft_wrap=True)
         raise SystemExit(2) from error
 
 

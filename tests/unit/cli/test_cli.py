@@ -2,6 +2,8 @@
 
 import json
 import re
+import subprocess
+import sys
 from xml.etree import ElementTree
 
 import matplotlib.image
@@ -183,3 +185,20 @@ def test_linearize_leaves_the_callers_numpy_print_options_alone():
     matrix = result.stdout.split("A =", 1)[1]
     decimals = [len(n.split(".")[1]) for n in re.findall(r"-?\d+\.\d*", matrix)]
     assert decimals and max(decimals) <= 4 and "e-" not in matrix
+
+
+def test_units_in_brackets_and_colons_print_as_they_are(tmp_path):
+    # rich markup would eat "[rad/s]" in headers, crash on "[/bogus]" and turn ":x:" into an
+    # emoji; the error line of main() must print the message as it is
+    result = run("info", "waszak-schmidt")
+    assert result.exit_code == 0 and "frequency [rad/s]" in result.stdout
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("format: '[/bogus] :x:'\nversion: 1\n")
+    done = subprocess.run(
+        [sys.executable, "-c", "from flexflight.cli.main import main; main()", "info", str(bad)],
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 2, done.stderr
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: ") and "[/bogus] :x:" in lines[0]
