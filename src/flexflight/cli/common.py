@@ -114,6 +114,23 @@ def choice(option: str, text: str, allowed: Any) -> Any:
     return text
 
 
+def output_file(option: str, path: Path, suffixes: tuple[str, ...]) -> Path:
+    """``path`` if a file of one of ``suffixes`` can be written there, checked before any
+    computation: the suffix, a parent that is a folder (or can be made) and is writable."""
+    import os
+
+    if path.suffix.lower() not in suffixes:
+        raise FlexflightError(f"{option} {path}: expected a file ending in {' or '.join(suffixes)}")
+    if path.is_dir():
+        raise FlexflightError(f"{option} {path}: is a folder; expected a file name")
+    parent = next((p for p in (path.parent, *path.parent.parents) if p.exists()), Path("."))
+    if not parent.is_dir():
+        raise FlexflightError(f"{option} {path}: {parent} is a file, not a folder")
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise FlexflightError(f"{option} {path}: cannot write in {parent}")
+    return path
+
+
 def quantity(option: str, text: str, dimension: str) -> float:
     """``text`` in SI; a bad unit is reported against the option that carried it."""
     from flexflight.io.units import UnitsError, parse_quantity

@@ -22,6 +22,7 @@ from flexflight.cli.common import (
     console,
     emit,
     error_console,
+    output_file,
     quantity,
     trimmed,
 )
@@ -204,9 +205,19 @@ def simulate_command(
     from flexflight.simulate.disturbances import Severity, TurbulenceModel
     from flexflight.simulate.simulate import InputSpec
 
-    system, tp = trimmed(aircraft, mass_case, modes, frequency_scale, speed, altitude)
     t_end = quantity("--duration", duration, "time")
     dt = quantity("--step", step, "time")
+    if not 0.0 < dt <= t_end:
+        raise FlexflightError(
+            f"--step {step} and --duration {duration}: expected 0 < step <= duration"
+        )
+    if out is not None:
+        output_file("--out", out, (".nc", ".csv"))
+    controls = [text.split("=", 1)[0].strip() for text in inputs or []]
+    repeated = sorted({c for c in controls if controls.count(c) > 1})
+    if repeated:
+        raise FlexflightError(f"--input given more than once for {repeated}; give one each")
+    system, tp = trimmed(aircraft, mass_case, modes, frequency_scale, speed, altitude)
     v = tp.condition.speed
     commands = dict(parse_input(text, system, v) for text in inputs or [])
     signals: dict[str, InputSpec] = dict(commands)
@@ -234,18 +245,23 @@ def simulate_command(
         )
     if out is not None:
         th.save(out)
+    largest = {
+        n: float(np.max(np.abs(th.signal(n) - th.signal(n)[0]))) for n in ("q", "nz", "alpha")
+    }
     summary = {
         "duration": t_end,
         "samples": int(th.times.size),
         "file": str(out) if out else None,
-        "peaks": {
-            n: float(np.max(np.abs(th.signal(n) - th.signal(n)[0]))) for n in ("q", "nz", "alpha")
-        },
+        "peaks": largest,
     }
     if as_json:
         emit(summary)
-    else:
-        console.print(summary)
+        return
+    peaks = ", ".join(f"{name} {value:.4g}" for name, value in largest.items())
+    console.print(
+        f"{t_end:g} s in {th.times.size} samples; largest change from trim: {peaks} "
+        f"(q [rad/s], nz [-], alpha [rad])" + (f"; wrote {out}" if out else "")
+    )
 
 
 @app.command()

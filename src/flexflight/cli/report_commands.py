@@ -17,6 +17,7 @@ from flexflight.cli.common import (
     console,
     error_console,
     level_condition,
+    output_file,
 )
 
 
@@ -33,6 +34,7 @@ def report(
     from flexflight.report.html import write_report
     from flexflight.workflows.aircraft_report import aircraft_report
 
+    output_file("--out", out, (".html", ".htm"))
     ac = aircraft_from(aircraft)
     condition = level_condition(build_system(ac, mass_case), speed, altitude)
     sections = aircraft_report(

@@ -202,3 +202,30 @@ def test_units_in_brackets_and_colons_print_as_they_are(tmp_path):
     assert done.returncode == 2, done.stderr
     lines = done.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("error: ") and "[/bogus] :x:" in lines[0]
+
+
+@pytest.mark.parametrize(
+    ("arguments", "message"),
+    [
+        (["--step", "2", "--duration", "1"], "0 < step <= duration"),
+        (["--out", "run.txt"], "expected a file ending in .nc or .csv"),
+        (["--out", "blocker/run.nc"], "is a file, not a folder"),
+        (
+            ["--input", "elevator=step(amplitude=1deg)", "--input", "elevator=step(amplitude=2deg)"],
+            "more than once for ['elevator']",
+        ),
+    ],
+)
+def test_simulate_refuses_bad_options_before_computing(tmp_path, monkeypatch, arguments, message):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "blocker").write_text("a file where a folder is expected")
+    result = run("simulate", "waszak-schmidt", *arguments)
+    assert result.exit_code != 0 and message in str(result.exception)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["blocker"]
+
+
+def test_simulate_prints_a_labelled_summary():
+    result = run("simulate", "waszak-schmidt", "--duration", "0.5")
+    assert result.exit_code == 0, result.output
+    assert "0.5 s in 101 samples; largest change from trim: q " in result.stdout
+    assert "{" not in result.stdout
