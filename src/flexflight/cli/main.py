@@ -196,6 +196,8 @@ def simulate_command(
     as_json: Json = False,
 ) -> None:
     """Simulate from trim with input signals added to the trim inputs."""
+    import importlib.util
+
     import numpy as np
     from rich.progress import Progress
 
@@ -203,7 +205,7 @@ def simulate_command(
     from flexflight.simulate import RK4, disturbances
     from flexflight.simulate import simulate as run_simulation
     from flexflight.simulate.disturbances import Severity, TurbulenceModel
-    from flexflight.simulate.simulate import InputSpec
+    from flexflight.simulate.simulate import InputSpec, SimulationError
 
     t_end = quantity("--duration", duration, "time")
     dt = quantity("--step", step, "time")
@@ -233,16 +235,23 @@ def simulate_command(
         )
         for name, values in gusts.items():
             signals[name] = values + (commands[name](times) if name in commands else 0.0)
+    compiled = importlib.util.find_spec("numba") is not None  # the kernel when installed
     with Progress(console=error_console, transient=True, disable=as_json) as bar:
         task = bar.add_task("simulating", total=1.0)
-        th = run_simulation(
-            system,
-            tp,
-            t_end,
-            signals,
-            method=RK4(dt),
-            progress=lambda f: bar.update(task, completed=f),
-        )
+        try:
+            th = run_simulation(
+                system,
+                tp,
+                t_end,
+                signals,
+                method=RK4(dt, compiled=compiled),
+                progress=lambda f: bar.update(task, completed=f),
+            )
+        except SimulationError as error:
+            if out is None or error.history.times.size < 2:
+                raise
+            error.history.save(out)
+            raise FlexflightError(f"{error}; what was computed is in {out}") from error
     if out is not None:
         th.save(out)
     largest = {
@@ -303,8 +312,12 @@ register_commands()
 
 def main() -> None:
     """Entry point with clean error messages instead of tracebacks."""
+    import warnings
+
     from rich.text import Text
 
+    # a warning is one line, like an error: what happened, not the source line that warned
+    warnings.formatwarning = lambda message, category, *_, **__: f"warning: {message}\n"
     try:
         app()
     except FlexflightError as error:  # one line: the message unwrapped, not read as markup

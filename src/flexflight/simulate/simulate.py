@@ -9,6 +9,7 @@ the batch axis at once.
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -19,11 +20,23 @@ from numpy.typing import ArrayLike, NDArray
 
 from flexflight.assembly.system import OperatingPoint, System
 from flexflight.core.integrators import rk4
-from flexflight.errors import ModelError
+from flexflight.errors import FlexflightError, FlightEnvelopeError, ModelError
 from flexflight.simulate.time_history import TimeHistory
 
 FloatArray = NDArray[np.float64]
 InputSpec = ArrayLike | Callable[[FloatArray], ArrayLike]
+
+
+class SimulationError(FlexflightError, RuntimeError):
+    """A simulation left the model's domain (non-finite state, outside the atmosphere, no
+    airspeed); the message names the time and the state, and :attr:`history` keeps what was
+    computed up to the last good sample."""
+
+    def __init__(self, message: str, history: TimeHistory) -> None:
+        super().__init__(message)
+        self.history = history
+
+
 Progress = Callable[[float], None]
 
 
@@ -101,16 +114,39 @@ def simulate(
         commands = _limit(system, times, commands)
     runs = commands.shape[1]
     x0 = np.broadcast_to(x0, (runs, x0.shape[1])).copy()
+    stop: str | None = None
     if isinstance(method, RK4):
+        _check_step(system, method.step)
         integrator = _compiled_integrator(system) if method.compiled else _numpy_integrator(system)
-        states = _with_progress(integrator, times, x0, commands, progress)
+        states, stop = _with_progress(integrator, times, x0, commands, progress)
     else:
         states = _adaptive(system, times, x0, commands, method)
-    outputs = system.output(0.0, states, commands)
+    if stop is not None:
+        good = int(np.argmax(~np.all(np.isfinite(states), axis=(1, 2)))) or times.size
+        kept = None
+        while kept is None:  # the last samples reached may lie outside the envelope themselves
+            try:
+                kept = _history(system, method, times[:good], states[:good], commands[:good])
+            except FlightEnvelopeError:
+                if good == 1:
+                    raise
+                good -= 1
+        raise SimulationError(f"{stop}; kept 0 to {times[good - 1]:.6g} s", kept)
+    return _history(system, method, times, states, commands)
+
+
+def _history(
+    system: System,
+    method: RK4 | Adaptive,
+    times: FloatArray,
+    states: FloatArray,
+    inputs: FloatArray,
+) -> TimeHistory:
+    outputs = system.output(0.0, states, inputs)
     return TimeHistory(
         times=times,
         states=states,
-        inputs=commands,
+        inputs=inputs,
         outputs=outputs,
         state_names=system.states,
         input_names=system.inputs,
@@ -181,25 +217,81 @@ def _compiled_integrator(system: System) -> Integrator:
     return lambda times, x0, commands: compiled_rk4(system, times, x0, commands)
 
 
+RK4_STABILITY = 2.0 * np.sqrt(2.0)
+"""|λ| Δt on the imaginary axis beyond which classical RK4 amplifies an undamped mode [-]."""
+
+
+def _check_step(system: System, step: float) -> None:
+    """Warn when ``step`` [s] is beyond RK4's stability limit for the fastest dynamic mode."""
+    elastic = system.aircraft.elastic
+    if elastic is None or not system.dynamic_modes:
+        return
+    frequencies = {m.name: m.frequency for m in elastic.modes}
+    fastest = max(frequencies[n] * system.modes.scale(n) for n in system.dynamic_modes)
+    if fastest * step > RK4_STABILITY:
+        warnings.warn(
+            f"RK4 step {step:g} s is beyond the stability limit {RK4_STABILITY / fastest:.3g} s "
+            f"of the fastest dynamic mode ({fastest:.4g} rad/s): the run will diverge "
+            "numerically; take a smaller step",
+            StepSizeWarning,
+            stacklevel=3,
+        )
+
+
+class StepSizeWarning(UserWarning):
+    """The fixed step is too long for the fastest mode of the model."""
+
+
 def _with_progress(
     integrate: Integrator,
     times: FloatArray,
     x0: FloatArray,
     commands: FloatArray,
     progress: Progress | None,
-) -> FloatArray:
-    """Integrate in up to 20 chunks, reporting the completed fraction after each."""
-    if progress is None:
-        return integrate(times, x0, commands)
-    states = np.empty((times.size, *x0.shape))
-    state = x0
+) -> tuple[FloatArray, str | None]:
+    """Integrate in up to 20 chunks, reporting the completed fraction after each.
+
+    Returns the states and, when the run left the model's domain, why and where: the chunk
+    that failed is integrated again one step at a time, so the states up to the last good
+    step are kept (the rest NaN).
+    """
+    states = np.full((times.size, *x0.shape), np.nan)
+    states[0] = state = x0
     for chunk in np.array_split(np.arange(times.size), min(20, times.size)):
         start, stop = max(chunk[0] - 1, 0), chunk[-1] + 1
-        segment = integrate(times[start:stop], state, commands[start:stop])
+        try:
+            segment = integrate(times[start:stop], state, commands[start:stop])
+        except FlightEnvelopeError:
+            segment = np.full((stop - start, *x0.shape), np.nan)
+        if not np.all(np.isfinite(segment)):
+            return states, _step_by_step(integrate, times, states, commands, start, stop)
         states[start:stop] = segment
         state = segment[-1]
-        progress(float(stop) / times.size)
-    return states
+        if progress is not None:
+            progress(float(stop) / times.size)
+    return states, None
+
+
+def _step_by_step(
+    integrate: Integrator,
+    times: FloatArray,
+    states: FloatArray,
+    commands: FloatArray,
+    start: int,
+    stop: int,
+) -> str:
+    """Fill ``states`` from ``start`` one step at a time until a step fails; why it failed."""
+    for k in range(start, stop - 1):
+        try:
+            pair = integrate(times[k : k + 2], states[k], commands[k : k + 2])
+        except FlightEnvelopeError as error:
+            return str(error)
+        if not np.all(np.isfinite(pair[1])):
+            bad = np.real(pair[1]).reshape(-1)
+            values = ", ".join(f"{v:.4g}" for v in bad)
+            return f"state not finite at t = {times[k + 1]:.6g} s: [{values}]"
+        states[k + 1] = pair[1]
+    return f"the run left the model's domain near t = {times[stop - 1]:.6g} s"
 
 
 def _adaptive(

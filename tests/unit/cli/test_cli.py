@@ -9,6 +9,7 @@ from xml.etree import ElementTree
 import matplotlib.image
 import numpy as np
 import pytest
+import xarray as xr
 from typer.testing import CliRunner
 
 from flexflight.cli.main import app
@@ -229,3 +230,14 @@ def test_simulate_prints_a_labelled_summary():
     assert result.exit_code == 0, result.output
     assert "0.5 s in 101 samples; largest change from trim: q " in result.stdout
     assert "{" not in result.stdout
+
+
+def test_a_diverging_run_stops_with_time_and_state_and_keeps_what_was_computed(tmp_path):
+    out = tmp_path / "run.nc"
+    result = run("simulate", "mAEWing1", "--step", "0.02", "--duration", "30", "--out", str(out))
+    assert result.exit_code != 0
+    message = str(result.exception)
+    assert " t = " in message and "state (u, v, w" in message and f"is in {out}" in message
+    kept = xr.open_dataset(out)
+    assert 0.0 < float(kept.time[-1]) < 30.0 and np.all(np.isfinite(kept["u"].values))
+    kept.close()
