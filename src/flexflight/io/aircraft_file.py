@@ -12,24 +12,20 @@ here; see ``docs/aircraft-file.md`` for the format.
 
 from __future__ import annotations
 
-import contextlib
-import math
 import os
-import types
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Annotated, Any, Literal, Union, get_args, get_origin
+from typing import Literal
 
 import numpy as np
-from pydantic import BaseModel, ValidationError
 
 from flexflight.core.atmosphere import G0
-from flexflight.errors import ModelError, SchemaError
 from flexflight.io import schema
 from flexflight.io.aircraft_writer import aircraft_document, dumps_aircraft, save_aircraft
+from flexflight.io.file_builder import FileBuilder
+from flexflight.io.schema_validation import validate_document
 from flexflight.io.units import (
     ANGLE,
-    ANGULAR_RATE,
     AREA,
     DIMENSIONLESS,
     FORCE,
@@ -38,23 +34,9 @@ from flexflight.io.units import (
     INVERSE_ANGLE,
     LENGTH,
     MASS,
-    TIME,
-    Dimension,
-    FileUnits,
     FloatArray,
-    UnitsError,
-    array_to_si,
-    to_si,
 )
-from flexflight.io.yaml_lines import (
-    MISSING,
-    ROOT,
-    FieldPath,
-    Lines,
-    format_path,
-    read_text,
-    read_yaml,
-)
+from flexflight.io.yaml_lines import MISSING, FieldPath, Lines, format_path, read_text, read_yaml
 from flexflight.model.aircraft import (
     ANGLE_FEATURES,
     BODY_ROWS,
@@ -64,12 +46,9 @@ from flexflight.model.aircraft import (
     Aircraft,
     CoefficientSet,
     CoefficientTable,
-    ControlSurface,
     ElasticMode,
     ElasticModel,
-    Engine,
     MassCase,
-    Provenance,
     ReferenceGeometry,
     Station,
 )
@@ -79,76 +58,6 @@ TermKind = Literal["constant", "angle", "rate"]
 _LONGITUDINAL_RATES = ("alpha_dot", "q")
 _LATERAL_RATES = ("beta_dot", "p", "r")
 _RATE_KEYS = ("c/2V", "b/2V", "c/V", "b/V", "1/V")
-
-
-# ------------------------------------------------------------------- schema
-
-
-def _alternatives(annotation: object) -> list[object]:
-    """The types an annotation allows, through Annotated and unions."""
-    origin = get_origin(annotation)
-    if origin is Union or origin is types.UnionType:
-        return [alt for arg in get_args(annotation) for alt in _alternatives(arg)]
-    if origin is Annotated:
-        return _alternatives(get_args(annotation)[0])
-    return [annotation]
-
-
-def _step(annotation: object, part: str | int) -> object:
-    """Annotation of the child ``part`` of a value of type ``annotation``."""
-    for option in _alternatives(annotation):
-        origin = get_origin(option)
-        if isinstance(option, type) and issubclass(option, BaseModel):
-            if part in option.model_fields:
-                return option.model_fields[str(part)].annotation
-        elif origin is dict and isinstance(part, str):
-            return get_args(option)[1]
-        elif origin is list and isinstance(part, int):
-            return get_args(option)[0]
-    return None
-
-
-def _allowed_keys(path: FieldPath) -> list[str]:
-    """Field names of the schema block at ``path`` (empty when not a block)."""
-    annotation: object = schema.AircraftDocument
-    for part in path:
-        annotation = _step(annotation, part)
-    blocks = [
-        option
-        for option in _alternatives(annotation)
-        if isinstance(option, type) and issubclass(option, BaseModel)
-    ]
-    return list(blocks[0].model_fields) if blocks else []
-
-
-def _pydantic_error(detail: Mapping[str, Any], lines: Lines, file: str) -> SchemaError:
-    """The first pydantic validation error as a SchemaError."""
-    path: FieldPath = tuple(detail["loc"])
-    kind = detail["type"]
-    if kind == "missing":
-        value: object = MISSING
-        expected = f"the required field '{path[-1]}'"
-    elif kind == "extra_forbidden":
-        value = detail["input"]
-        allowed = _allowed_keys(path[:-1])
-        expected = f"no key '{path[-1]}' here"
-        expected += f"; allowed keys: {', '.join(allowed)}" if allowed else ""
-    else:
-        value = detail["input"]
-        expected = str(detail["msg"]).removeprefix("Input should be ")
-    return SchemaError(file, format_path(path), lines.line(path), value, expected)
-
-
-def _validate(data: object, lines: Lines, file: str) -> schema.AircraftDocument:
-    """Check the structure of the parsed document."""
-    if not isinstance(data, dict):
-        raise SchemaError(
-            file, ROOT, lines.line(()), data, "a mapping with format, version, name, ..."
-        )
-    try:
-        return schema.AircraftDocument.model_validate(data)
-    except ValidationError as error:
-        raise _pydantic_error(error.errors(include_url=False)[0], lines, file) from None
 
 
 # ------------------------------------------------------------------ builder
@@ -194,104 +103,17 @@ def _describe_shape(shape: tuple[int, ...]) -> str:
     return f"a {shape[0]}x{shape[1]} matrix, row i = mode loaded, column j = eta_j"
 
 
-class _Builder:
-    """Turns a validated document into an :class:`Aircraft`, in SI.
-
-    Parameters
-    ----------
-    file
-        File name for error messages.
-    data
-        The parsed YAML (to show offending values as written).
-    lines
-        Line of every field path.
-    document
-        The validated document.
-    """
+class _Builder(FileBuilder):
+    """Turns the validated ``document`` of an aircraft file into an :class:`Aircraft`, in SI."""
 
     def __init__(
         self, file: str, data: object, lines: Lines, document: schema.AircraftDocument
     ) -> None:
-        self.file = file
-        self.data = data
-        self.lines = lines
+        super().__init__(file, data, lines, document.units)
         self.doc = document
-        self.units = self._file_units()
         self.modes = tuple(mode.name for mode in document.elastic.modes) if document.elastic else ()
         self.controls = tuple(control.name for control in document.controls)
         self.reference = self._reference()
-
-    # errors ---------------------------------------------------------------
-
-    def _raw(self, path: FieldPath) -> object:
-        """The value at ``path`` as written in the file."""
-        value = self.data
-        for part in path:
-            try:
-                value = value[part]  # type: ignore[index]
-            except (KeyError, IndexError, TypeError):
-                return MISSING
-        return value
-
-    def error(self, path: FieldPath, expected: str, value: object = MISSING) -> SchemaError:
-        """A SchemaError at ``path``; the value defaults to the file's."""
-        shown = self._raw(path) if value is MISSING else value
-        return SchemaError(self.file, format_path(path), self.lines.line(path), shown, expected)
-
-    @contextlib.contextmanager
-    def model_errors(self, path: FieldPath) -> Iterator[None]:
-        """Turn a ModelError of the dataclasses into a SchemaError near ``path``."""
-        try:
-            yield
-        except ModelError as error:
-            message = str(error)
-            named = (*path, message.split(":", 1)[0].rsplit(".", 1)[-1])
-            where = named if named in self.lines else path
-            raise self.error(where, f"a consistent value ({message})") from None
-
-    # conversions ----------------------------------------------------------
-
-    def scalar(
-        self, value: object, dimension: Dimension, path: FieldPath, default: str | None = None
-    ) -> float:
-        """One value in SI; bare numbers in ``default`` or the file unit."""
-        unit = self.units.default(dimension) if default is None else default
-        try:
-            return to_si(value, dimension, unit)
-        except UnitsError as error:
-            raise self.error(path, error.expected) from None
-
-    def vector(self, value: object, dimension: Dimension, path: FieldPath, size: int) -> FloatArray:
-        """A list of ``size`` values in SI."""
-        array = self.array(value, dimension, path)
-        if array.shape != (size,):
-            raise self.error(path, f"a list of {size} values, each {dimension.expected}")
-        return array
-
-    def array(
-        self, value: object, dimension: Dimension, path: FieldPath, default: str | None = None
-    ) -> FloatArray:
-        """A (nested) array in SI."""
-        unit = self.units.default(dimension) if default is None else default
-        try:
-            return array_to_si(value, dimension, unit)
-        except UnitsError as error:
-            raise self.error(path, error.expected) from None
-
-    def _unit(self, unit: str, dimension: Dimension, path: FieldPath) -> str:
-        """Check that ``unit`` is a unit of ``dimension``."""
-        self.scalar(1.0, dimension, path, unit)
-        return unit
-
-    def _file_units(self) -> FileUnits:
-        units = self.doc.units
-        return FileUnits(
-            length=self._unit(units.length, LENGTH, ("units", "length")),
-            mass=self._unit(units.mass, MASS, ("units", "mass")),
-            force=self._unit(units.force, FORCE, ("units", "force")),
-            angle=self._unit(units.angle, ANGLE, ("units", "angle")),
-            time=self._unit(units.time, TIME, ("units", "time")),
-        )
 
     # blocks ---------------------------------------------------------------
 
@@ -322,47 +144,6 @@ class _Builder:
                 mass=mass,
                 cg=self.vector(case.cg, LENGTH, (*path, "cg"), 3),
                 inertia=self.inertia(case.inertia, (*path, "inertia")),
-            )
-
-    def inertia(self, block: schema.Inertia, path: FieldPath) -> FloatArray:
-        """Tensor ``[[Ixx,-Ixy,-Ixz],[-Ixy,Iyy,-Iyz],[-Ixz,-Iyz,Izz]]`` [kg m^2]."""
-        i = {key: self.scalar(value, INERTIA, (*path, key)) for key, value in block}
-        return np.array(
-            [
-                [i["Ixx"], -i["Ixy"], -i["Ixz"]],
-                [-i["Ixy"], i["Iyy"], -i["Iyz"]],
-                [-i["Ixz"], -i["Iyz"], i["Izz"]],
-            ]
-        )
-
-    def control(self, index: int, block: schema.ControlBlock) -> ControlSurface:
-        """One control surface."""
-        path: FieldPath = ("controls", index)
-        low, high = self.vector(block.limits, ANGLE, (*path, "limits"), 2)
-        rate = math.inf
-        if block.rate_limit is not None:
-            rate = self.scalar(block.rate_limit, ANGULAR_RATE, (*path, "rate_limit"))
-        with self.model_errors(path):
-            return ControlSurface(block.name, float(low), float(high), rate, block.positive)
-
-    def engine(self, index: int, block: schema.EngineBlock) -> Engine:
-        """One engine; its direction is normalized."""
-        path: FieldPath = ("propulsion", index)
-        direction = self.vector(block.direction, DIMENSIONLESS, (*path, "direction"), 3)
-        norm = float(np.linalg.norm(direction))
-        if norm == 0.0:
-            raise self.error((*path, "direction"), "a non-zero direction vector")
-        if len(block.throttle) != 2:
-            raise self.error((*path, "throttle"), "[min, max] throttle")
-        with self.model_errors(path):
-            return Engine(
-                name=block.name,
-                max_thrust=self.scalar(block.max_thrust, FORCE, (*path, "max_thrust")),
-                position=self.vector(block.position, LENGTH, (*path, "position"), 3),
-                direction=direction / norm,
-                throttle_min=block.throttle[0],
-                throttle_max=block.throttle[1],
-                density_exponent=block.density_exponent,
             )
 
     def station(self, index: int, block: schema.StationBlock) -> Station:
@@ -586,10 +367,10 @@ class _Builder:
         }
         path: FieldPath = ("elastic", "shape_units")
         units = (
-            self._unit(
+            self.unit(
                 block.shape_units.translation or self.units.length, LENGTH, (*path, "translation")
             ),
-            self._unit(block.shape_units.rotation or self.units.angle, ANGLE, (*path, "rotation")),
+            self.unit(block.shape_units.rotation or self.units.angle, ANGLE, (*path, "rotation")),
         )
         modes = tuple(self.mode(i, mode, units) for i, mode in enumerate(block.modes))
         forces = self.generalized_forces(
@@ -624,14 +405,11 @@ class _Builder:
         """The complete aircraft."""
         self._check_names()
         doc = self.doc
-        provenance = Provenance(
-            doc.provenance.source, doc.provenance.license, tuple(doc.provenance.notes)
-        )
         with self.model_errors(()):
             return Aircraft(
                 name=doc.name,
                 description=doc.description,
-                provenance=provenance,
+                provenance=self.provenance(doc.provenance),
                 reference=self.reference,
                 mass_cases={name: self.mass_case(name, c) for name, c in doc.mass_cases.items()},
                 controls=tuple(self.control(i, c) for i, c in enumerate(doc.controls)),
@@ -667,7 +445,7 @@ def loads_aircraft(text: str, file: str = "<string>") -> Aircraft:
         file, field path, line, value found and what was expected.
     """
     data, lines = read_yaml(text, file)
-    document = _validate(data, lines, file)
+    document = validate_document(schema.AircraftDocument, data, lines, file)
     return _Builder(file, data, lines, document).build()
 
 

@@ -1,96 +1,44 @@
 """Pydantic models of the aircraft file, format ``flexflight-aircraft`` version 1.
 
-These models check the structure of a file: its keys (unknown keys are
-errors), which fields are required, and the form of each value (number,
-unit string, list, ``{value, unit}`` mapping). Units, sizes that depend on
-other fields (one value per elastic mode) and the physics are checked by
-:mod:`flexflight.io.aircraft_file` when it builds the
-:class:`~flexflight.model.aircraft.Aircraft`. See ``docs/aircraft-file.md``.
-
-``python -m flexflight.io.schema OUT.json`` writes the JSON Schema.
+These models check the structure of a file (see :mod:`flexflight.io.schema_blocks`);
+units, sizes that depend on other fields (one value per elastic mode) and the
+physics are checked by :mod:`flexflight.io.aircraft_file` when it builds the
+:class:`~flexflight.model.aircraft.Aircraft`. See ``docs/aircraft-file.md``;
+the JSON Schema is ``docs/aircraft-file.schema.json``
+(:mod:`flexflight.io.json_schemas`).
 """
 
 from __future__ import annotations
 
-import json
-import sys
-from pathlib import Path
 from typing import Annotated, Any, Literal, NotRequired, TypeAlias
 
-from pydantic import (
-    BaseModel,
-    BeforeValidator,
-    ConfigDict,
-    Field,
-    Strict,
-    ValidationError,
-    ValidatorFunctionWrapHandler,
-    WrapValidator,
-    model_validator,
-    with_config,
-)
+from pydantic import Field, model_validator, with_config
 from pydantic_core import PydanticCustomError
 from typing_extensions import TypedDict
+
+from flexflight.io.schema_blocks import (
+    CONFIG,
+    STR_KEYS,
+    Block,
+    ControlBlock,
+    EngineBlock,
+    Inertia,
+    Number,
+    ProvenanceBlock,
+    Scalar,
+    Units,
+    Vector,
+    expecting,
+)
+from flexflight.model.aircraft import ModeSymmetry, StationKind
 
 FORMAT = "flexflight-aircraft"
 VERSION = 1
 
-_CONFIG = ConfigDict(extra="forbid", use_attribute_docstrings=True)
 
-
-def _expecting(kind: str, expected: str) -> WrapValidator:
-    """Replace the per-alternative errors of a union by one ``expected`` message."""
-
-    def validate(value: object, handler: ValidatorFunctionWrapHandler) -> object:
-        try:
-            return handler(value)
-        except ValidationError as error:
-            raise PydanticCustomError(kind, expected) from error
-
-    return WrapValidator(validate)
-
-
-def _str_keys(value: object) -> object:
-    """Read an unquoted YAML key ``0`` as the term key ``"0"``."""
-    if isinstance(value, dict):
-        return {
-            str(key) if isinstance(key, int) and not isinstance(key, bool) else key: item
-            for key, item in value.items()
-        }
-    return value
-
-
-Number: TypeAlias = Annotated[float, Strict()]
-"""A YAML number (bools are rejected)."""
-
-
-@with_config(_CONFIG)
-class ScalarQuantity(TypedDict):
-    """A number with an explicit unit."""
-
-    value: Number
-    unit: str
-
-
-@with_config(_CONFIG)
-class ArrayQuantity(TypedDict):
-    """A list of numbers sharing one unit."""
-
-    value: list[Number | str]
-    unit: str
-
-
-Scalar: TypeAlias = Annotated[
-    Number | str | ScalarQuantity,
-    _expecting("scalar", "a number, a unit string such as '23 m/s', or {value, unit}"),
-]
-Vector: TypeAlias = Annotated[
-    list[Number | str] | ArrayQuantity,
-    _expecting("vector", "a list of numbers or unit strings, or {value: [...], unit: ...}"),
-]
 ShapeVector: TypeAlias = Annotated[
     list[Number | str],
-    _expecting("shape", "a list [dx, dy, dz, rx, ry, rz] of numbers or unit strings"),
+    expecting("shape", "a list [dx, dy, dz, rx, ry, rz] of numbers or unit strings"),
 ]
 Angle = Literal["rad", "deg"]
 Rate = Literal["c/2V", "b/2V", "c/V", "b/V", "1/V"]
@@ -98,7 +46,7 @@ OptionalNumber: TypeAlias = Number | str | None
 """A coefficient; ``null`` where the source lost it."""
 
 
-@with_config(_CONFIG)
+@with_config(CONFIG)
 class TermValue(TypedDict):
     """One coefficient with its normalization."""
 
@@ -106,7 +54,7 @@ class TermValue(TypedDict):
     per: NotRequired[Angle | Rate]
 
 
-@with_config(_CONFIG)
+@with_config(CONFIG)
 class TermValues(TypedDict):
     """A list (or matrix) of coefficients with their normalization."""
 
@@ -116,38 +64,12 @@ class TermValues(TypedDict):
 
 Term: TypeAlias = Annotated[
     OptionalNumber | TermValue | list[OptionalNumber] | list[list[OptionalNumber]] | TermValues,
-    _expecting(
+    expecting(
         "term",
         "a number or null, a list (or matrix) of them, {value, per} or {values, per}",
     ),
 ]
-Terms: TypeAlias = Annotated[dict[str, Term], BeforeValidator(_str_keys)]
-
-
-class Block(BaseModel):
-    """Base of every block: unknown keys are errors."""
-
-    model_config = _CONFIG
-
-
-class Units(Block):
-    """Default units of bare numbers."""
-
-    length: str = "m"
-    """Positions, reference lengths, mode-shape translations."""
-    mass: str = "kg"
-    force: str = "N"
-    angle: str = "rad"
-    """Deflection limits, mode-shape rotations, table breakpoints."""
-    time: str = "s"
-
-
-class ProvenanceBlock(Block):
-    """Where the data comes from."""
-
-    source: str
-    license: str = ""
-    notes: list[str] = Field(default_factory=list)
+Terms: TypeAlias = Annotated[dict[str, Term], STR_KEYS]
 
 
 class Reference(Block):
@@ -158,17 +80,6 @@ class Reference(Block):
     chord: Scalar
     moment_reference: Vector | None = None
     """Absent: each mass case's c.g."""
-
-
-class Inertia(Block):
-    """Moments and (positive-integral) products of inertia about the c.g."""
-
-    Ixx: Scalar
-    Iyy: Scalar
-    Izz: Scalar
-    Ixy: Scalar = 0.0
-    Ixz: Scalar = 0.0
-    Iyz: Scalar = 0.0
 
 
 class MassCaseBlock(Block):
@@ -185,36 +96,6 @@ class MassCaseBlock(Block):
         if (self.mass is None) == (self.weight is None):
             raise PydanticCustomError("mass_or_weight", "exactly one of 'mass' or 'weight'")
         return self
-
-
-class ControlBlock(Block):
-    """A control effector."""
-
-    name: str
-    limits: Vector
-    """[min, max] deflection."""
-    rate_limit: Scalar | None = None
-    """Absent: unlimited."""
-    positive: str = "trailing edge down"
-
-
-def _x_axis() -> list[float | str]:
-    """Default thrust direction."""
-    return [1.0, 0.0, 0.0]
-
-
-class EngineBlock(Block):
-    """A thrust source; its input is called ``throttle_<name>``."""
-
-    name: str
-    max_thrust: Scalar
-    position: Vector
-    direction: Vector = Field(default_factory=_x_axis)
-    """Normalized on load."""
-    throttle: list[Number] = Field(default_factory=lambda: [0.0, 1.0])
-    """[min, max] throttle."""
-    density_exponent: Number = 0.0
-    """Thrust is proportional to (rho/rho0)^k."""
 
 
 class Normalization(Block):
@@ -269,7 +150,7 @@ class ModeBlock(Block):
     damping: Number
     generalized_mass: Scalar
     """mass*length^2."""
-    symmetry: Literal["symmetric", "antisymmetric", "unknown"] = "unknown"
+    symmetry: ModeSymmetry = "unknown"
     description: str = ""
     shapes: dict[str, ShapeVector] | None = None
     """Per station [dx, dy, dz, rx, ry, rz] per unit eta; every station when present."""
@@ -290,7 +171,7 @@ class StationBlock(Block):
 
     name: str
     position: Vector
-    kind: Literal["pilot", "iru", "accelerometer", "passenger", "generic"] = "generic"
+    kind: StationKind = "generic"
     description: str = ""
 
 
@@ -304,37 +185,10 @@ class AircraftDocument(Block):
     provenance: ProvenanceBlock
     units: Units = Field(default_factory=Units)
     reference: Reference
-    mass_cases: dict[str, MassCaseBlock] = Field(min_length=1)
+    mass_cases: Annotated[dict[str, MassCaseBlock], STR_KEYS] = Field(min_length=1)
     controls: list[ControlBlock] = Field(default_factory=list)
     propulsion: list[EngineBlock] = Field(default_factory=list)
     aerodynamics: Aerodynamics
     elastic: Elastic | None = None
     """Absent: a rigid aircraft."""
     stations: list[StationBlock] = Field(default_factory=list)
-
-
-def json_schema() -> dict[str, Any]:
-    """The JSON Schema of the aircraft file."""
-    schema = AircraftDocument.model_json_schema()
-    schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
-    schema["title"] = f"{FORMAT} version {VERSION}"
-    return schema
-
-
-def write_json_schema(path: Path) -> None:
-    """Write the JSON Schema to ``path`` (UTF-8, indented)."""
-    path.write_text(json.dumps(json_schema(), indent=2) + "\n", encoding="utf-8")
-
-
-def main(argv: list[str] | None = None) -> int:
-    """Command line: ``python -m flexflight.io.schema OUT.json``."""
-    args = sys.argv[1:] if argv is None else argv
-    if len(args) != 1:
-        sys.stderr.write("usage: python -m flexflight.io.schema OUT.json\n")
-        return 2
-    write_json_schema(Path(args[0]))
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

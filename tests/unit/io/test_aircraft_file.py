@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import builtins
 import io
-import json
 import math
 import os
 from pathlib import Path
@@ -13,7 +12,7 @@ import numpy as np
 import pytest
 
 from flexflight.errors import SchemaError
-from flexflight.io import aircraft_file, schema
+from flexflight.io import aircraft_file
 from flexflight.io.aircraft_file import (
     G0,
     dumps_aircraft,
@@ -628,25 +627,3 @@ def test_non_utf8_file(tmp_path: Path) -> None:
 
 def test_empty_document() -> None:
     assert "a mapping" in str(schema_error(""))
-
-
-# -------------------------------------------------------------------- schema
-
-
-def test_json_schema_command(tmp_path: Path) -> None:
-    out = tmp_path / "schema.json"
-    assert schema.main([str(out)]) == 0
-    written = json.loads(out.read_text(encoding="utf-8"))
-    assert written == schema.json_schema()
-    assert written["additionalProperties"] is False
-    assert set(written["required"]) >= {"format", "version", "name", "reference"}
-
-
-def test_published_json_schema_is_current() -> None:
-    published = Path(__file__).parents[3] / "docs" / "aircraft-file.schema.json"
-    assert json.loads(published.read_text(encoding="utf-8")) == schema.json_schema()
-
-
-def test_json_schema_command_usage(capsys: pytest.CaptureFixture[str]) -> None:
-    assert schema.main([]) == 2
-    assert "usage: python -m flexflight.io.schema OUT.json" in capsys.readouterr().err
