@@ -14,9 +14,11 @@ from typing import Any, get_args
 
 from flexflight.io.schema import AircraftDocument
 from flexflight.io.schema_blocks import Block
+from flexflight.io.structure_schema import StructureDocument
 
 PUBLISHED: dict[str, type[Block]] = {
     "aircraft-file.schema.json": AircraftDocument,
+    "structure-file.schema.json": StructureDocument,
 }
 """File name of each published schema → the model of the whole file."""
 

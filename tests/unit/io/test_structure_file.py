@@ -120,6 +120,14 @@ def line_of(text: str, fragment: str) -> int:
         ("version: 1", "version: 2", "version", "1", "version: 2"),
         ("elements: 3", "elements: 0", "members[1].nodes.elements", "positive whole",
          "elements: 0"),
+        ("prefix: fus_", "prefx: fus_", "members[1].nodes.prefx",
+         "allowed keys: start, end, elements, prefix", "prefx: fus_"),
+        ("  - inboard\n      - {EA", "  - 5\n      - {EA", "members[0].sections[0]",
+         "a section name or an inline mapping", "- 5"),
+        ("kind: pilot}", "kind: pilots}", "stations[0].kind", "one of pilot, iru", "kind: pilots"),
+        ('mass: "100 kg"', 'mass: "100 m"', "lumped_masses[0].mass", "a mass", "100 m"),
+        ("    section: inboard\n", "    section: inboard\n    sections: [inboard]\n",
+         "members[1]", "exactly one of 'section'", "- name: fuselage"),
     ],
 )  # fmt: skip
 def test_errors_name_file_field_and_line(
@@ -145,6 +153,17 @@ def test_missing_field_and_boundary() -> None:
     assert caught.value.field == "boundary.clamped"
     clamped = loads_structure(text + "boundary: {clamped: [fus_1]}\n")
     assert clamped.clamped == ("fus_1",) and not clamped.free
+    with pytest.raises(SchemaError, match="no key 'clampd' here; allowed keys: clamped") as caught:
+        loads_structure(text + "boundary: {clampd: [fus_1]}\n")
+    assert caught.value.field == "boundary.clampd"
+    with pytest.raises(SchemaError, match=r"'free' or \{clamped") as caught:
+        loads_structure(text + "boundary: fixed\n")
+    assert caught.value.field == "boundary"
+
+
+def test_unquoted_number_names() -> None:
+    structure = loads_structure(IMPERIAL.replace("  full:\n", "  2:\n"))
+    assert list(structure.mass_cases) == ["2"]
 
 
 def test_catalog_structures_load() -> None:
