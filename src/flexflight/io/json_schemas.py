@@ -12,6 +12,7 @@ import sys
 from pathlib import Path
 from typing import Any, get_args
 
+from flexflight.io.composition_schema import CompositionDocument
 from flexflight.io.schema import AircraftDocument
 from flexflight.io.schema_blocks import Block
 from flexflight.io.structure_schema import StructureDocument
@@ -19,6 +20,7 @@ from flexflight.io.structure_schema import StructureDocument
 PUBLISHED: dict[str, type[Block]] = {
     "aircraft-file.schema.json": AircraftDocument,
     "structure-file.schema.json": StructureDocument,
+    "composition-file.schema.json": CompositionDocument,
 }
 """File name of each published schema → the model of the whole file."""
 
