@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any, get_args
 
 from flexflight.io.composition_schema import CompositionDocument
+from flexflight.io.model_structure_schema import ModelStructureDocument
 from flexflight.io.schema import AircraftDocument
 from flexflight.io.schema_blocks import Block
 from flexflight.io.structure_schema import StructureDocument
@@ -21,6 +22,7 @@ PUBLISHED: dict[str, type[Block]] = {
     "aircraft-file.schema.json": AircraftDocument,
     "structure-file.schema.json": StructureDocument,
     "composition-file.schema.json": CompositionDocument,
+    "model-structure-file.schema.json": ModelStructureDocument,
 }
 """File name of each published schema → the model of the whole file."""
 

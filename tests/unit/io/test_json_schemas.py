@@ -27,6 +27,7 @@ def test_published_json_schema_is_current(name: str, document: type[Block]) -> N
         ("aircraft-file.schema.json", "flexflight-aircraft version 1", {"name", "reference"}),
         ("structure-file.schema.json", "flexflight-structure version 1", {"name", "members"}),
         ("composition-file.schema.json", "flexflight-composition version 1", {"structure"}),
+        ("model-structure-file.schema.json", "flexflight-model-structure version 1", {"F"}),
     ],
 )
 def test_json_schema_command(tmp_path: Path, name: str, title: str, required: set[str]) -> None:

@@ -81,6 +81,15 @@ def test_reads_entries_expressions_and_flags() -> None:
             r"F.eta.eta_dot.*not allowed",
         ),
         ("format: flexflight-model-structure", "format: other", r"field 'format'"),
+        (
+            "  M_w: -0.05",
+            "  M_w: {value: 1, fre: true}",
+            r"field 'parameters.M_w.fre'.*allowed keys: value, free, unit, description",
+        ),
+        ("delays: {elevator: 0.05}", "delays: {rudder: 0.05}", r"'delays.rudder'.*keys: elevator"),
+        ("version: 1", "version: 1\ncolour: red", r"sp.yaml:3: field 'colour'.*no key 'colour'"),
+        ("inputs: [elevator]", "inputs: [elevator, elevator]", r"'inputs\[1\]'.*not already in"),
+        ("  w: {w: Z_w, q: U0}", "  w: {w: [1], q: U0}", r"'F.w.w'.*a number, a parameter name"),
     ],
 )
 def test_errors_name_file_field_and_line(old: str, new: str, message: str) -> None:
