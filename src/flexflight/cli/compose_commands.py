@@ -2,12 +2,25 @@
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
 from flexflight.cli.common import Json, app, console, emit, error_console
+from flexflight.errors import FlexflightError
+
+
+def _inside(out: Path, name: str, composition: Path) -> Path:
+    """``out / name`` if ``name`` is a plain file name, else an error naming the source."""
+    path = out / name
+    if Path(name).name != name or name.startswith(".") or path.resolve().parent != out.resolve():
+        raise FlexflightError(
+            f"{composition}: aircraft name {name.removesuffix('.yaml')!r} would write outside "
+            f"{out}; expected a plain name (letters, digits, '-', '_', '.')"
+        )
+    return path
 
 
 @app.command()
@@ -22,25 +35,31 @@ def compose(
     leaves no partial set; each file is written atomically.
     """
     from flexflight.compose.aircraft import compose_all
-    from flexflight.io.aircraft_file import save_aircraft
+    from flexflight.io.aircraft_writer import dumps_aircraft
     from flexflight.io.composition_file import load_composition
+    from flexflight.io.results import atomic_write_all
 
+    if out.exists() and not out.is_dir():
+        raise FlexflightError(f"--out {out}: is a file; expected a folder")
     spec = load_composition(composition)
     error_console.print(f"composing {spec.name}: {len(spec.structure.mass_cases)} mass cases")
     aircraft = compose_all(spec)
-    written = []
-    for case, ac in aircraft.items():
-        path = out / f"{ac.name}.yaml"
-        save_aircraft(ac, path)
-        written.append(
-            {
-                "mass_case": case,
-                "file": str(path),
-                "mass": ac.mass_case(case).mass,
-                "modes": len(ac.mode_names),
-                "first_frequency": ac.elastic.modes[0].frequency if ac.elastic else None,
-            }
-        )
+    files = {case: _inside(out, f"{ac.name}.yaml", composition) for case, ac in aircraft.items()}
+    texts = {files[case]: dumps_aircraft(ac) for case, ac in aircraft.items()}
+    atomic_write_all(  # the whole set or nothing
+        {path: functools.partial(Path.write_text, data=text, encoding="utf-8")
+         for path, text in texts.items()}
+    )  # fmt: skip
+    written = [
+        {
+            "mass_case": case,
+            "file": str(files[case]),
+            "mass": ac.mass_case(case).mass,
+            "modes": len(ac.mode_names),
+            "first_frequency": ac.elastic.modes[0].frequency if ac.elastic else None,
+        }
+        for case, ac in aircraft.items()
+    ]
     if as_json:
         emit({"aircraft": written})
         return

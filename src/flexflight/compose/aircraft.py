@@ -9,6 +9,7 @@ import numpy as np
 
 from flexflight.compose.fem import solve_modes, station_shapes
 from flexflight.compose.strip import strip_coefficients
+from flexflight.errors import ModelError
 from flexflight.model.aircraft import (
     AeroModel,
     Aircraft,
@@ -38,6 +39,12 @@ def compose_aircraft(composition: Composition, mass_case: str) -> Aircraft:
     structure = composition.structure
     solution = solve_modes(structure, mass_case, composition.n_modes, damping=composition.damping)
     basis = _below_cutoff(solution.basis, composition.cutoff)
+    if not basis.names:
+        raise ModelError(
+            f"{composition.name}, mass case {mass_case!r}: modes.cutoff "
+            f"{composition.cutoff / (2 * np.pi):.4g} Hz keeps no elastic mode; the lowest is at "
+            f"{solution.basis.frequencies[0] / (2 * np.pi):.4g} Hz"
+        )
     case = replace(solution.mass_properties, name=mass_case)
     reference = replace(composition.reference, moment_reference=case.cg)
     coefficients = strip_coefficients(
