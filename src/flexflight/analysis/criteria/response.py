@@ -36,8 +36,19 @@ ComplexArray = NDArray[np.complex128]
 
 
 
+MARKOV_ZERO = 1e-9
+"""Relative size below which a Markov parameter counts as zero (see :func:`command_sign`)."""
+
+
 def command_sign(model: LinearModel, input: str, output: str) -> float:
     """+1 or -1: the sign of the first non-zero Markov parameter D, CB, CAB, ... of the pair.
+
+    The zero test is scale invariant: C A^p B = Σ_i c_i (A^p B)_i is zero when
+    it is below :data:`MARKOV_ZERO` times Σ_i |c_i| (|A|^p |B|)_i, the same
+    sum taken over absolute values (the size of the terms whose cancellation
+    it is). That bound does not change under a diagonal scaling of the states
+    or of the signals, unlike ‖C‖‖B‖‖A‖^p, which a companion (``tf2ss``)
+    realization with ‖A‖ ≈ 1e5 inflates by 20 orders of magnitude.
 
     Parameters
     ----------
@@ -55,13 +66,15 @@ def command_sign(model: LinearModel, input: str, output: str) -> float:
     if model.D[k, j] != 0.0:
         return float(np.sign(model.D[k, j]))
     row, vector = model.C[k], model.B[:, j]
-    norm_a = float(np.linalg.norm(model.A, 2)) if model.A.size else 0.0
-    size = float(np.linalg.norm(row) * np.linalg.norm(vector))
-    for power in range(len(model.states)):
+    size, absolute_a = np.abs(vector), np.abs(model.A)
+    for _power in range(len(model.states)):
         markov = float(row @ vector)  # C A^power B
-        if abs(markov) > 1e-12 * size * max(1.0, norm_a) ** power:
+        if abs(markov) > MARKOV_ZERO * float(np.abs(row) @ size):
             return float(np.sign(markov))
-        vector = model.A @ vector
+        vector, size = model.A @ vector, absolute_a @ size
+        scale = float(np.max(size)) if size.size else 0.0
+        if scale > 0.0:  # a common factor changes neither the sign nor the ratio
+            vector, size = vector / scale, size / scale
     raise ModelError(f"{output!r} does not respond to {input!r}")
 
 
