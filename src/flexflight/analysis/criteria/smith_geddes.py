@@ -10,6 +10,15 @@ n_zp/δ (``notes/handling-qualities.md`` §4):
   Dryden code's branch rules (wrapped once below -450 deg, shifted by -360 deg
   above 0).
 
+Phase branch: the criterion is about the short-term (pilot-in-the-loop)
+response, so the phases are unwrapped from the short-term band, not from the
+low end of the grid: the branch of each phase at :data:`ANCHOR` [rad/s] is the
+one of the short-term model (:func:`~.response.short_term`, speed and altitude
+held; its Bode phase has no phugoid or height mode to step through), and the
+full model's phase is unwrapped from there. Anchored at 1e-3 rad/s instead,
+the phugoid and height modes put Ψ of a rigid Waszak–Schmidt on -403 deg
+instead of -43 deg.
+
 Levels in the (Φθ, Ψ) plane from ``data/smith_geddes.yaml``; Type III PIO
 when Φθ < -180 deg; Type I PIO when Φθ < -165 deg and Ψ < -180 deg.
 """
@@ -20,14 +29,48 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from flexflight.analysis.criteria.levels import table
-from flexflight.analysis.criteria.response import bode_phase, command_sign, interpolate_log, siso
+from flexflight.analysis.criteria.response import (
+    ComplexArray,
+    FloatArray,
+    bode_phase,
+    command_sign,
+    interpolate_log,
+    short_term,
+    siso,
+)
 from flexflight.analysis.criteria.result import CriterionResult, quantities
 from flexflight.linearize.linear_model import LinearModel
 
 DEFAULT_FREQUENCIES = np.geomspace(1e-3, 100.0, 2500)
-"""Grid [rad/s] (low end anchors the phase branch)."""
+"""Grid [rad/s] of the responses."""
 FIT_BAND = (1.0, 6.0)
 """Band of the gain-slope fit [rad/s]."""
+ANCHOR = 1.0
+"""Frequency [rad/s] in the short-term band where the phase branch is fixed."""
+
+
+def short_term_phase(
+    model: LinearModel,
+    input: str,
+    output: str,
+    omega: FloatArray,
+    response: ComplexArray,
+    *,
+    delay: float,
+    sign: float,
+) -> FloatArray:
+    """Continuous phase [deg] of ``response`` on ``omega``, on the short-term model's branch.
+
+    The short-term model's Bode phase (:func:`~.response.bode_phase`, anchored at the low
+    end of its own grid, which has no phugoid) is read at :data:`ANCHOR`; the unwrapped
+    phase of ``response`` is shifted by the multiple of 360 deg nearest to it there.
+    """
+    phase = np.degrees(np.unwrap(np.angle(response)))
+    held = short_term(model)
+    grid = np.geomspace(min(1e-3, ANCHOR / 10), ANCHOR, 400)
+    reference = bode_phase(grid, siso(held, input, output, grid, delay=delay, sign=sign))[-1]
+    at = interpolate_log(omega, phase, ANCHOR)
+    return np.asarray(phase - 360.0 * np.round((at - reference) / 360.0))
 
 
 def _principal(phase_deg: float) -> float:
@@ -82,8 +125,12 @@ def smith_geddes(
     per_decade = np.polyfit(np.log10(omega[band]), 20.0 * np.log10(np.abs(theta[band])), 1)[0]
     slope = per_decade * np.log10(2.0)
     omega_c = 6.0 + 0.24 * slope
-    phi_theta = _principal(interpolate_log(omega, bode_phase(omega, theta), omega_c))
-    psi = interpolate_log(omega, bode_phase(omega, nz), omega_c) - 14.3 * omega_c
+    theta_phase = short_term_phase(
+        model, input, theta_output, omega, theta, delay=delay, sign=s_cmd
+    )
+    nz_phase = short_term_phase(model, input, nz_output, omega, nz, delay=delay, sign=s_cmd)
+    phi_theta = _principal(interpolate_log(omega, theta_phase, omega_c))
+    psi = interpolate_log(omega, nz_phase, omega_c) - 14.3 * omega_c
     if psi < -450.0:
         psi = _principal(psi)
     if psi > 0.0:
