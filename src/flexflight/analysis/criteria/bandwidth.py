@@ -224,7 +224,12 @@ def bandwidth(
             f"no {axis} bandwidth boundaries for class {aircraft_class} category {category}"
         )
     rating = None
-    if limits is not None and np.isfinite(numbers.omega_bw) and np.isfinite(numbers.tau_p):
+    if numbers.tau_p < 0.0:
+        notes.append(
+            f"tau_p = {numbers.tau_p:.4g} s < 0 (the phase at 2 omega_180 is above -180 deg): "
+            "not rated; the phase-delay boundaries assume a lag"
+        )
+    elif limits is not None and np.isfinite(numbers.omega_bw) and np.isfinite(numbers.tau_p):
         rating = limits.rate_point(numbers.omega_bw, numbers.tau_p)
     return CriterionResult(
         name=f"{axis} bandwidth",

@@ -106,9 +106,23 @@ def mode_requirements(
     category: str,
     names: Sequence[str] = MODES,
 ) -> dict[str, CriterionResult]:
-    """:func:`mode_requirement` for several modes, computing the eigenvalues once."""
+    """:func:`mode_requirement` for several modes, computing the eigenvalues once.
+
+    A mode the model does not have (a longitudinal-only model has no roll, Dutch
+    roll or spiral) gives a ``not rated`` result whose note says so; the other
+    modes are still rated.
+    """
     labelled = modes(model)
-    return {
-        name: mode_requirement(labelled, name, aircraft_class=aircraft_class, category=category)
-        for name in names
-    }
+    found: dict[str, CriterionResult] = {}
+    for name in names:
+        try:
+            found[name] = mode_requirement(
+                labelled, name, aircraft_class=aircraft_class, category=category
+            )
+        except ModelError as error:
+            if name not in _QUANTITIES:
+                raise
+            found[name] = CriterionResult(
+                name=name, values={}, rating=None, notes=(f"not rated: {error}",)
+            )
+    return found

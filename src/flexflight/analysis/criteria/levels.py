@@ -187,7 +187,7 @@ class BoundaryTable:
         """Best level of a ``limits`` table that ``values`` meet; :data:`WORSE` if none."""
         if self.kind != "limits":
             raise ModelError(f"{self.name}: rate() needs a limits table, this is {self.kind}")
-        return _best(r.level for r in self.regions if r.holds(values))
+        return _best((r.level for r in self.regions if r.holds(values)), self.regions)
 
     def rate_point(self, x: float, y: float) -> int | None:
         """Best level of a ``plane`` table whose polygon holds (x, y); :data:`WORSE` if none.
@@ -198,7 +198,10 @@ class BoundaryTable:
             raise ModelError(f"{self.name}: rate_point() needs a plane table, this is {self.kind}")
         if not any(r.level is not None for r in self.regions):
             return None
-        return _best(r.level for r in self.regions if r.level is not None and r.contains(x, y))
+        return _best(
+            (r.level for r in self.regions if r.level is not None and r.contains(x, y)),
+            self.regions,
+        )
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready dict with every field."""
@@ -219,9 +222,14 @@ class BoundaryTable:
         }
 
 
-def _best(levels: Any) -> int:
+def _best(levels: Any, regions: Any) -> int:
+    """Best level met; none met: the level below the table's worst (Level 3 for a table
+    that stops at Level 2), :data:`WORSE` for a table that gives Level 3."""
     found = [lv for lv in levels if lv is not None]
-    return min(found) if found else WORSE
+    if found:
+        return min(found)
+    given = [r.level for r in regions if r.level is not None]
+    return max(given) + 1 if given and max(given) < 3 else WORSE
 
 
 def worst(levels: Any) -> int | None:

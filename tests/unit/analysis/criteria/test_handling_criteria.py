@@ -141,7 +141,7 @@ def test_smith_geddes_of_a_delayed_integrator(tau):
     lag = np.degrees(tau * omega_c)
     assert r.value("phi_theta") == pytest.approx(-90 - lag, abs=1e-3)
     assert r.value("psi") == pytest.approx(-lag - 14.3 * omega_c, abs=1e-3)
-    assert r.level == (1 if tau == 0 else None)  # -168.3 deg < -165: outside Level 2
+    assert r.level == (1 if tau == 0 else 3)  # -168.3 deg < -165: beyond the L2/L3 line
 
 
 @pytest.fixture(scope="module")

@@ -130,8 +130,11 @@ def test_unconfirmed_boundaries_propagate_into_results():
 
 
 def test_level_regions_rate_points():
-    """Bandwidth category A: inside the Level 1 loop, inside the closed Level 2 region, outside."""
+    """Bandwidth category A: inside the Level 1 region, inside the closed Level 2 region,
+    outside (Level 3: the table gives Levels 1 and 2 and says outside Level 2 is Level 3)."""
     t = table("bandwidth.yaml", "IV", "A", axis="pitch")
     assert t.rate_point(8.0, 0.03) == 1
     assert t.rate_point(3.0, 0.05) == 2
-    assert t.rate_point(0.5, 0.05) == WORSE
+    assert t.rate_point(0.5, 0.05) == 3
+    zeta = table("short_period.yaml", "III", "A", part="damping")
+    assert zeta.rate({"zeta_sp": 0.01}) == WORSE  # below that table's own Level 3 minimum
