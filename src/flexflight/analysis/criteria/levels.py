@@ -225,7 +225,7 @@ class BoundaryTable:
 def _best(levels: Any, regions: tuple[LevelRegion, ...]) -> int:
     """Best level met; none met: the level below the table's worst (Level 3 for a table
     that stops at Level 2), :data:`WORSE` for a table that gives Level 3."""
-    found = [lv for lv in levels if lv is not None]
+    found: list[int] = [lv for lv in levels if lv is not None]
     if found:
         return min(found)
     given: list[int] = [r.level for r in regions if r.level is not None]
