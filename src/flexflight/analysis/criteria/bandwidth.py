@@ -15,7 +15,14 @@ attitude response G(jω) with its continuous Bode phase Φ
 - ωBW = min(ωBW,gain, ωBW,phase) for rate-command responses (the response is
   *gain-margin limited*, PIO-prone, when ωBW,gain < ωBW,phase), ωBW,phase for
   attitude-command responses.
-- Phase delay τp = -(Φ(2ω180) + 180 deg) / (2ω180) with Φ in rad [s].
+- Phase delay τp = -(Φ(2ω180) + 180 deg) / (2ω180) with Φ in rad [s] (the
+  ``two-point`` rule) when the phase between ω180 and 2ω180 is close to linear in
+  ω; otherwise (a structural mode or notch in the band: the phase leaves the
+  chord by more than :data:`LINEARITY_DEG`) τp = -(dΦ/dω)/2 with the slope of a
+  least-squares straight line through the phase on [ω180, 2ω180], sampled
+  equally in ω (the
+  ``least squares`` rule, MIL-HDBK-1797's alternative for non-linear phase). The
+  rule used is :attr:`BandwidthNumbers.tau_p_rule` and is noted.
 - Without ω180 below the end of the grid: τp = 0 and ωBW = ωBW,phase (noted).
 
 Level boundaries from ``data/bandwidth.yaml`` (pitch, category A only).
@@ -44,6 +51,8 @@ GAIN_MARGIN_DB = 6.0
 """Gain margin of the gain bandwidth [dB]."""
 PHASE_BANDWIDTH_DEG = -135.0
 """Phase of the phase bandwidth [deg]."""
+LINEARITY_DEG = 5.0
+"""Largest departure [deg] of the phase from its chord on [ω180, 2ω180] for the two-point τp."""
 DEFAULT_FREQUENCIES = np.geomspace(1e-3, 300.0, 3000)
 """Default grid [rad/s]: from well below the phugoid (to anchor the phase) to past 2ω180."""
 
@@ -66,6 +75,10 @@ class BandwidthNumbers:
         Phase, gain and governing bandwidth [rad/s] (``nan`` where undefined).
     tau_p
         Phase delay [s].
+    tau_p_rule
+        ``two-point``, ``least squares`` or ``none`` (no ω180: τp = 0).
+    gain_margin_limited
+        True when ωBW,gain < ωBW,phase (rate response: PIO-prone).
     notes
         What was assumed (no ω180, gain-margin limited ...).
     """
@@ -80,6 +93,8 @@ class BandwidthNumbers:
     omega_bw: float
     tau_p: float
     notes: tuple[str, ...]
+    tau_p_rule: str = "two-point"
+    gain_margin_limited: bool = False
 
     def phase_at(self, omega: float) -> float:
         """Φ(ω) [deg], interpolated in log ω (``nan`` off the grid)."""
@@ -139,16 +154,45 @@ def bandwidth_numbers(
         notes.append("no -180 deg crossing on the grid: tau_p = 0, omega_BW = omega_BW,phase")
         nan = float("nan")
         return BandwidthNumbers(
-            omega, gain, phase, all_180, nan, omega_phase, nan, omega_phase, 0.0, tuple(notes)
+            omega,
+            gain,
+            phase,
+            all_180,
+            nan,
+            omega_phase,
+            nan,
+            omega_phase,
+            0.0,
+            tuple(notes),
+            tau_p_rule="none",
         )
     level = interpolate_log(omega, gain, omega_180) + GAIN_MARGIN_DB
     omega_gain = _first(crossings(omega, gain, level), crossing_from)
     phase_2 = interpolate_log(omega, phase, 2.0 * omega_180)
     tau_p = -np.radians(phase_2 + 180.0) / (2.0 * omega_180)
+    rule = "two-point"
     if np.isnan(phase_2):
         notes.append("2 omega_180 is beyond the grid: tau_p undefined; extend the frequencies")
+    else:
+        # the phase on 201 points equally spaced in ω (independent of the grid's spacing)
+        w = np.linspace(omega_180, 2.0 * omega_180, 201)
+        p = np.interp(np.log(w), np.log(omega), phase)
+        chord = -180.0 + (phase_2 + 180.0) * (w - omega_180) / omega_180
+        departure = float(np.max(np.abs(p - chord)))
+        if departure > LINEARITY_DEG:
+            rule = "least squares"
+            slope = np.polyfit(w, np.radians(p), 1)[0]  # [rad/(rad/s)]
+            tau_p = -slope / 2.0
+            notes.append(
+                f"phase departs {departure:.3g} deg from linear between omega_180 and "
+                f"2 omega_180: tau_p by the least-squares rule ({tau_p:.4g} s; two-point "
+                f"{-np.radians(phase_2 + 180.0) / (2.0 * omega_180):.4g} s)"
+            )
+        else:
+            notes.append("tau_p by the two-point rule (phase linear between omega_180 and 2x)")
     omega_bw = omega_phase
-    if response_type == "rate" and omega_gain < omega_phase:
+    limited = bool(omega_gain < omega_phase)
+    if response_type == "rate" and limited:
         omega_bw = omega_gain
         notes.append("gain-margin limited (omega_BW,gain < omega_BW,phase): PIO-prone")
     return BandwidthNumbers(
@@ -162,6 +206,8 @@ def bandwidth_numbers(
         omega_bw,
         float(tau_p),
         tuple(notes),
+        tau_p_rule=rule,
+        gain_margin_limited=limited and response_type == "rate",
     )
 
 
@@ -224,7 +270,9 @@ def bandwidth(
             f"no {axis} bandwidth boundaries for class {aircraft_class} category {category}"
         )
     rating = None
+    flags = ["gain-margin limited"] if numbers.gain_margin_limited else []
     if numbers.tau_p < 0.0:
+        flags.append("negative tau_p")
         notes.append(
             f"tau_p = {numbers.tau_p:.4g} s < 0 (the phase at 2 omega_180 is above -180 deg): "
             "not rated; the phase-delay boundaries assume a lag"
@@ -247,4 +295,5 @@ def bandwidth(
         boundaries=(limits,) if limits is not None else (),
         notes=tuple(notes),
         chart={"numbers": numbers, "output": output, "input": input},
+        flags=tuple(flags),
     )

@@ -61,6 +61,10 @@ class CriterionResult:
     chart
         Extra arrays a chart needs (time histories, frequency responses,
         crossings), name -> list or float.
+    flags
+        Conditions a reader must see besides the level, as short names
+        (``gain-margin limited``, ``Type I PIO``, ``negative tau_p``); the notes
+        say them in words.
     """
 
     name: str
@@ -69,6 +73,7 @@ class CriterionResult:
     boundaries: tuple[BoundaryTable, ...] = ()
     notes: tuple[str, ...] = ()
     chart: Mapping[str, Any] = field(default_factory=dict)
+    flags: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         unconfirmed = any(not t.confirmed for t in self.boundaries)
@@ -100,7 +105,8 @@ class CriterionResult:
         return self.values[name].value
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready dict: name, values, level, level_text, confirmed, citation, notes, tables."""
+        """JSON-ready dict: name, values, level, level_text, confirmed, citation, flags, notes,
+        tables."""
         return {
             "name": self.name,
             "values": {k: q.to_dict() for k, q in self.values.items()},
@@ -108,6 +114,7 @@ class CriterionResult:
             "level_text": self.level_text,
             "confirmed": self.confirmed,
             "citation": self.citation,
+            "flags": list(self.flags),
             "notes": list(self.notes),
             "boundaries": [t.to_dict() for t in self.boundaries],
         }

@@ -136,11 +136,13 @@ def smith_geddes(
     if psi > 0.0:
         psi -= 360.0
     limits = table("smith_geddes.yaml", aircraft_class, category)
-    notes = []
+    notes, flags = [], []
     if phi_theta < -180.0:
         notes.append("Type III PIO predicted (Phi_theta < -180 deg)")
+        flags.append("Type III PIO")
     elif phi_theta < -165.0 and psi < -180.0:
         notes.append("Type I PIO predicted (Phi_theta < -165 deg and Psi < -180 deg)")
+        flags.append("Type I PIO")
     return CriterionResult(
         name="Smith-Geddes",
         values=quantities(
@@ -154,4 +156,5 @@ def smith_geddes(
         rating=limits.rate_point(phi_theta, psi) if limits is not None else None,
         boundaries=(limits,) if limits is not None else (),
         notes=tuple(notes),
+        flags=tuple(flags),
     )
