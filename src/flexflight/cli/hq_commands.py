@@ -15,12 +15,14 @@ import typer
 from flexflight.cli.common import (
     AircraftArg,
     Altitude,
+    Json,
     MassCase,
     Speed,
     aircraft_from,
     app,
     choice,
     console,
+    emit,
     level_condition,
 )
 from flexflight.errors import FlexflightError
@@ -37,7 +39,19 @@ Variants = Annotated[
     ),
 ]
 Out = Annotated[Path, typer.Option(help="HTML file to write")]
-AircraftClass = Annotated[str, typer.Option("--class", help="aircraft class I, II, III or IV")]
+AircraftClass = Annotated[
+    str | None,
+    typer.Option(
+        "--class",
+        help="aircraft class I, II-C, II-L, III or IV (default: inferred from the mass, never IV)",
+    ),
+]
+Inputs = Annotated[
+    str, typer.Option("--input", help="pitch and roll effectors PITCH,ROLL (model input names)")
+]
+Outputs = Annotated[
+    str, typer.Option("--output", help="pilot-station normal load factor output [g]")
+]
 Category = Annotated[str, typer.Option(help="flight-phase category A, B or C")]
 
 
@@ -65,20 +79,44 @@ def _write(out: Path, title: str, sections: list[Section]) -> None:
 @app.command()
 def hq(
     aircraft: AircraftArg,
-    aircraft_class: AircraftClass = "III",
+    aircraft_class: AircraftClass = None,
     category: Category = "B",
     variants: Variants = "rigid,quasi-static,flexible,extended",
+    inputs: Inputs = "elevator,aileron",
+    output: Outputs = "nz_pilot",
     mass_case: MassCase = None,
     speed: Speed = None,
     altitude: Altitude = None,
     out: Out = Path("hq.html"),
+    json_output: Json = False,
 ) -> None:
     """Handling-qualities criteria for each model variant, with level tables and charts."""
     from flexflight.workflows import hq_evaluation
 
+    try:
+        pitch, roll = (x.strip() for x in inputs.split(","))
+    except ValueError as error:
+        raise FlexflightError(f"--input {inputs!r}: expected PITCH,ROLL") from error
     models, title, _ = linear_models(aircraft, mass_case, variants, speed, altitude)
-    sections = hq_evaluation.handling_sections(models, aircraft_class, category)
-    _write(out, f"Handling qualities: {title}", sections)
+    hq_evaluation.check_signals(models, (pitch, roll), (output,))
+    reason = f"class {aircraft_class} given"
+    if aircraft_class is None:
+        aircraft_class, reason = hq_evaluation.infer_class(aircraft_from(aircraft))
+    signals = (pitch, roll, output)
+    results = hq_evaluation.handling_results(models, aircraft_class, category, signals)
+    if json_output:
+        emit(
+            {
+                "aircraft_class": aircraft_class,
+                "class_reason": reason,
+                "category": category,
+                "signals": dict(zip(("pitch", "roll", "nz"), signals, strict=True)),
+                "variants": hq_evaluation.results_json(results),
+            }
+        )
+        return
+    sections = hq_evaluation.handling_sections(models, aircraft_class, category, signals, results)
+    _write(out, f"Handling qualities: {title} ({reason})", sections)
 
 
 @app.command()

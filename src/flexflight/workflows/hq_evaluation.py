@@ -79,32 +79,73 @@ def _attempt(function: Callable[[], Any]) -> Any:
         return str(error)
 
 
-def _criteria(model: LinearModel, aircraft_class: str, category: str) -> dict[str, Any]:
+CLASS_I_MAX_MASS = 5700.0
+"""Largest mass [kg] inferred as class I (small, light; MIL-F-8785C 1.3, about 12,500 lb [L])."""
+CLASS_II_MAX_MASS = 45000.0
+"""Largest mass [kg] inferred as class II (medium weight; about 100,000 lb [L]); above: III."""
+
+
+def infer_class(aircraft: Aircraft) -> tuple[str, str]:
+    """MIL-F-8785C class from the heaviest mass case, and the reason in words.
+
+    Class IV (high manoeuvrability) is never inferred: pass it explicitly.
+    """
+    mass = max(case.mass for case in aircraft.mass_cases.values())
+    if mass <= CLASS_I_MAX_MASS:
+        found = "I"
+    elif mass <= CLASS_II_MAX_MASS:
+        found = "II-L"
+    else:
+        found = "III"
+    return found, f"class {found} inferred from the heaviest mass case, {mass:.4g} kg"
+
+
+def check_signals(
+    models: Mapping[str, LinearModel], inputs: Sequence[str], outputs: Sequence[str]
+) -> None:
+    """Raise :class:`FlexflightError` naming the model's signals when one is unknown."""
+    model = next(iter(models.values()))
+    for name in inputs:
+        if name not in model.inputs.names:
+            raise FlexflightError(
+                f"--input: unknown input {name!r}; the model has {list(model.inputs.names)}"
+            )
+    for name in outputs:
+        if name not in model.outputs.names:
+            raise FlexflightError(
+                f"--output: unknown output {name!r}; the model has {list(model.outputs.names)}"
+            )
+
+
+def _criteria(
+    model: LinearModel,
+    aircraft_class: str,
+    category: str,
+    pitch: str = "elevator",
+    roll: str = "aileron",
+    nz: str = "nz_pilot",
+) -> dict[str, Any]:
+    c, k = aircraft_class, category
     found: dict[str, Any] = {
         "CAP": _attempt(
-            lambda: handling.cap(model, aircraft_class=aircraft_class, category=category)
+            lambda: handling.cap(handling.short_term(model), pitch, aircraft_class=c, category=k)
         ),
         "pitch bandwidth": _attempt(
-            lambda: handling.bandwidth(model, aircraft_class=aircraft_class, category=category)
+            lambda: handling.bandwidth(model, pitch, aircraft_class=c, category=k)
         ),
         "roll bandwidth": _attempt(
             lambda: handling.bandwidth(
-                model,
-                "aileron",
-                "phi",
-                axis="roll",
-                aircraft_class=aircraft_class,
-                category=category,
+                model, roll, "phi", axis="roll", aircraft_class=c, category=k
             )
         ),
-        "phase rate": _attempt(lambda: handling.phase_rate(model)),
-        "Gibson dropback": _attempt(lambda: handling.dropback(model)),
-        "C*": _attempt(lambda: handling.cstar(model)),
+        "phase rate": _attempt(lambda: handling.phase_rate(model, pitch)),
+        "Gibson dropback": _attempt(lambda: handling.dropback(model, pitch)),
+        "C*": _attempt(lambda: handling.cstar(model, pitch, nz_output=nz)),
         "Neal-Smith": _attempt(
-            lambda: handling.neal_smith(model, aircraft_class=aircraft_class, category=category)
+            lambda: handling.neal_smith(model, pitch, aircraft_class=c, category=k)
         ),
         "Smith-Geddes": _attempt(
-            lambda: handling.smith_geddes(model, aircraft_class=aircraft_class, category=category)
+            lambda: handling.smith_geddes(model, pitch, nz_output=nz, aircraft_class=c, category=k)
         ),
     }
     modes = _attempt(
@@ -123,12 +164,43 @@ def _level_cell(result: Any) -> str:
     return f"n/a ({result})"[:80]
 
 
+def handling_results(
+    models: Mapping[str, LinearModel],
+    aircraft_class: str,
+    category: str,
+    signals: tuple[str, str, str] = ("elevator", "aileron", "nz_pilot"),
+) -> dict[str, dict[str, Any]]:
+    """Variant -> criterion -> :class:`CriterionResult` or the reason it was not computed.
+
+    ``signals`` are the pitch and roll inputs and the pilot-station load factor output.
+    CAP is fitted on the short-term model (speed and altitude held), as the handling-qualities
+    page recommends: the full model's phugoid spoils the LOES fit.
+    """
+    return {v: _criteria(m, aircraft_class, category, *signals) for v, m in models.items()}
+
+
+def results_json(results: Mapping[str, Mapping[str, Any]]) -> dict[str, Any]:
+    """JSON-ready form of :func:`handling_results` (a reason string where not computed)."""
+    return {
+        v: {
+            n: r.to_dict() if isinstance(r, CriterionResult) else {"error": r}
+            for n, r in per.items()
+        }
+        for v, per in results.items()
+    }
+
+
 def handling_sections(
-    models: Mapping[str, LinearModel], aircraft_class: str, category: str
+    models: Mapping[str, LinearModel],
+    aircraft_class: str,
+    category: str,
+    signals: tuple[str, str, str] = ("elevator", "aileron", "nz_pilot"),
+    results: Mapping[str, Mapping[str, Any]] | None = None,
 ) -> list[Section]:
     """Levels of every criterion per variant, with the CAP, bandwidth, Smith–Geddes and C*
     charts (class I–IV, category A–C)."""
-    results = {v: _criteria(m, aircraft_class, category) for v, m in models.items()}
+    if results is None:
+        results = handling_results(models, aircraft_class, category, signals)
     names = list(next(iter(results.values())))
     table = Table(
         ["criterion", *models], [[n, *(_level_cell(results[v][n]) for v in models)] for n in names]

@@ -35,7 +35,8 @@ def _rigid_747():
 def test_hq_report_holds_the_criteria_levels(tmp_path):
     report = _run(tmp_path, "hq", "--class", "III", "--category", "B")
     levels = {row[0]: row[1] for row in report.table_after("criterion")[1:]}
-    cap = criteria.cap(_rigid_747(), aircraft_class="III", category="B")
+    # the report fits the short-term model (the full model's phugoid gives M = 48.7, not rated)
+    cap = criteria.cap(criteria.short_term(_rigid_747()), aircraft_class="III", category="B")
     assert levels["CAP"] == cap.level_text + " *"  # * : boundary unconfirmed
     assert_drawn(report.figure("CAP, category B"))
     assert_drawn(report.figure("C* step response"))
@@ -80,4 +81,34 @@ def test_errors_write_nothing(tmp_path, arguments):
     out = tmp_path / "report.html"
     result = runner.invoke(app, [*arguments, "--out", str(out)])
     assert result.exit_code != 0
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_hq_json_on_maewing1_with_its_effectors(tmp_path):
+    """mAEWing1 has no 'elevator': --input names its effectors; the class is inferred (I, a
+    6.25 kg UAV) and --json prints strict JSON with the levels and flags."""
+    import json
+
+    result = runner.invoke(
+        app,
+        ["hq", "mAEWing1", "--modes", "rigid", "--input", "bodyflap,outboard_asym",
+         "--output", "nz", "--json"],
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.output)
+    assert data["aircraft_class"] == "I" and "6.251 kg" in data["class_reason"]
+    rigid = data["variants"]["rigid"]
+    assert rigid["CAP"]["level"] in (1, 2, 3)
+    assert rigid["Smith-Geddes"]["level"] in (1, 2, 3)
+    assert "flags" in rigid["pitch bandwidth"]
+    assert not any("unknown signal" in str(r.get("error", "")) for r in rigid.values())
+
+
+def test_hq_refuses_an_unknown_effector(tmp_path):
+    result = runner.invoke(
+        app, ["hq", "mAEWing1", "--modes", "rigid", "--out", str(tmp_path / "x.html")]
+    )
+    assert result.exit_code != 0
+    message = str(result.exception)
+    assert "elevator" in message and "bodyflap" in message
     assert list(tmp_path.iterdir()) == []

@@ -13,7 +13,7 @@ from collections.abc import Sequence
 
 from numpy.typing import ArrayLike
 
-from flexflight.analysis.criteria.levels import level_text, table, worst
+from flexflight.analysis.criteria.levels import level_text, read_data, table, worst
 from flexflight.analysis.criteria.loes import LoesFit, acceptance_notes, fit_loes
 from flexflight.analysis.criteria.response import reference_speed
 from flexflight.analysis.criteria.result import CriterionResult, quantities
@@ -144,11 +144,21 @@ def cap(
             ("speed", v, "m/s", "true airspeed"),
         ]
     )
+    limit = float(read_data("loes_mismatch.yaml")["mismatch_limit"])
+    refused = fit.mismatch[out] > limit
+    notes = base.notes
+    if refused:
+        notes = (
+            *notes,
+            f"not rated: LOES mismatch M = {fit.mismatch[out]:.3g} > {limit:g} (the level "
+            f"would be {base.level_text}); fit short_term(model) to separate the short period",
+        )
     return CriterionResult(
         name=base.name,
         values={**base.values, **extra},
-        rating=base.rating,
+        rating=None if refused else base.rating,
         boundaries=base.boundaries,
-        notes=base.notes,
+        notes=notes,
         chart={"fit": fit},
+        flags=("LOES mismatch",) if refused else (),
     )

@@ -61,3 +61,18 @@ def test_a_longitudinal_model_keeps_its_phugoid_rating():
         assert f"no {name!r} mode" in found[name].notes[0]
     assert found["phugoid"].rating in (1, 2, 3)
     assert found["phugoid"].value("zeta_p") > 0
+
+
+def test_cap_refuses_a_level_when_the_loes_mismatch_exceeds_the_limit():
+    """747 full model: the phugoid at the low end of the 0.1-10 rad/s band gives M = 48.7 > 10
+    (docs/handling-qualities.md, regression); the short-term model fits to M < 1 and is rated."""
+    from flexflight.analysis.criteria import cap, short_term
+
+    speed, altitude = catalog.REFERENCE_CONDITIONS["boeing-747"]
+    system = build_system(catalog.load("boeing-747"))
+    full = linearize(system, trim(system, TrimCondition.level(speed, altitude)), check=False)
+    r = cap(full, aircraft_class="III", category="B")
+    assert r.value("mismatch") > 10
+    assert r.rating is None and r.flags == ("LOES mismatch",)
+    held = cap(short_term(full), aircraft_class="III", category="B")
+    assert held.value("mismatch") < 1 and held.rating == 1 and held.flags == ()
