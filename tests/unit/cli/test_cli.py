@@ -171,9 +171,9 @@ def test_leaving_the_atmosphere_is_one_error_line_and_exit_status_2(monkeypatch,
     assert captured.out == ""
     lines = captured.err.splitlines()
     assert len(lines) == 1, captured.err
-    assert lines[0].startswith("error: batch element 0 at t = ")
+    assert lines[0].startswith("error: run 0 at t = ")  # the compiled kernel's run 0
     assert "altitude -610" in lines[0] and "outside the standard atmosphere" in lines[0]
-    assert "state (u, v, w" in lines[0] and lines[0].endswith("]")
+    assert "state (u, v, w" in lines[0] and "]; kept 0 to " in lines[0]
 
 
 def test_linearize_leaves_the_callers_numpy_print_options_alone():
