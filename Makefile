@@ -41,6 +41,7 @@ bench: $(STAMP)
 	$(BIN)/python bench/flutter_sweep.py --write docs/performance.md
 	$(BIN)/python bench/frequency_response.py --write docs/performance.md
 	$(BIN)/python bench/output_error.py --write docs/performance.md
+	$(BIN)/python bench/startup.py --write docs/performance.md
 
 docs: $(STAMP)
 	OPENBLAS_NUM_THREADS=1 $(BIN)/python docs/examples/build_docs.py
