@@ -48,6 +48,10 @@ VARIANTS: dict[str, ModeSelection] = {
 
 GUST_SAMPLE_TIME = 0.01
 """Sample interval of the turbulence runs [s]."""
+UNSTABLE_GROWTH = 1e-3
+"""Largest Re λ [1/s] of a closed pilot-aircraft loop still taken as stable: a slower growth
+doubles in more than ten minutes (the slow height mode), a faster one makes the run's
+numbers describe a divergence."""
 
 
 def linear_models(
@@ -246,6 +250,9 @@ def _gust_run(
         if control in model.inputs
     ]
     closed = close_attitude_loops(model, loops) if loops else model
+    growth = float(np.max(np.linalg.eigvals(closed.A).real))
+    if growth > UNSTABLE_GROWTH:
+        return {"growth_rate": growth}
     outputs = [n for n in closed.outputs.names if n[:3] in ("ny_", "nz_")]
     gusts = ["gust_u", "gust_v", "gust_w"]
     sub = closed.select(inputs=gusts, outputs=outputs)
@@ -271,9 +278,17 @@ def ride_sections(
 ) -> list[Section]:
     """ISO 2631-1 ride quality at every station of each variant in ``turbulence`` (light,
     moderate or severe Dryden) over ``duration`` [s], pilots holding attitude."""
-    rows = []
+    rows: list[list[object]] = []
+    unstable: list[str] = []
     for variant, model in models.items():
         run = _gust_run(model, condition, turbulence, duration, seed)
+        if "growth_rate" in run:  # numbers of a diverging run would be nonsense: not rated
+            unstable.append(
+                f"{variant}: not rated, the pilot-aircraft loop is UNSTABLE "
+                f"(max Re λ = {run['growth_rate']:+.3g} 1/s)"
+            )
+            rows.append([variant, "all", "-", "-", "n/a", "n/a", "n/a", "not rated: unstable loop"])
+            continue
         for name in (n for n in run if n != "time"):
             axis, station = name.split("_", 1)
             result = ride_quality(run[name], 1.0 / GUST_SAMPLE_TIME, "Wk" if axis == "nz" else "Wd")
@@ -306,8 +321,9 @@ def ride_sections(
         Section(
             f"{turbulence} turbulence (Dryden), pilots holding attitude",
             [
+                *unstable,
                 "Comfort ranges: ISO 2631-1 Annex C, boundary not confirmed against the "
-                "primary document."
+                "primary document.",
             ],
             [table],
             [hq_plots.weighting_chart()],

@@ -112,3 +112,17 @@ def test_hq_refuses_an_unknown_effector(tmp_path):
     message = str(result.exception)
     assert "elevator" in message and "bodyflap" in message
     assert list(tmp_path.iterdir()) == []
+
+
+def test_ride_does_not_rate_a_diverging_pilot_aircraft_loop(tmp_path):
+    # on the regional jet the pilots' attitude loops close unstable (max Re λ +0.1 to +0.6
+    # 1/s): its accelerations would grow without bound, so the model is not rated
+    out = tmp_path / "ride.html"
+    arguments = ["ride", "regional-jet-reference", "--modes", "rigid,flexible", "--duration", "5"]
+    result = runner.invoke(app, [*arguments, "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    report = read_report(out)
+    rows = report.table_after("model")[1:]
+    flexible = [r for r in rows if r[0] == "flexible"]
+    assert flexible == [["flexible", "all", "-", "-", "n/a", "n/a", "n/a", "not rated: unstable loop"]]
+    assert all(float(r[4]) < 1.0 for r in rows if r[0] == "rigid")
