@@ -14,6 +14,7 @@ Kinds and keys (values take units, e.g. ``1deg``, ``0.5s``, ``2rad/s``, ``3m/s``
 
 from __future__ import annotations
 
+import inspect
 import re
 from collections.abc import Callable
 from functools import partial
@@ -77,6 +78,9 @@ def parse_input(text: str, system: System, speed: float) -> tuple[str, Callable[
             raise FlexflightError(f"--input {text!r}: argument {pair!r} is not key=value")
         values[key.strip()] = value.strip()
     if kind == "csv":
+        missing = [k for k in ("path", "column") if k not in values]
+        if missing:
+            raise FlexflightError(f"--input {text!r}: csv needs {missing}")
         sample_times, samples = signals.from_csv(
             values["path"], values["column"], values.get("time_column", "time")
         )
@@ -89,6 +93,17 @@ def parse_input(text: str, system: System, speed: float) -> tuple[str, Callable[
     if unknown:
         raise FlexflightError(
             f"--input {text!r}: unknown keys {unknown}; {kind} takes {list(_KEYS[kind])}"
+        )
+    function = one_minus_cosine if kind == "one_minus_cosine" else _FUNCTIONS[kind]
+    missing = [
+        key
+        for key, parameter in inspect.signature(function).parameters.items()
+        if key in _KEYS[kind] and parameter.default is inspect.Parameter.empty
+        and key not in values
+    ]  # fmt: skip
+    if missing:
+        raise FlexflightError(
+            f"--input {text!r}: {kind} needs {missing} (it takes {list(_KEYS[kind])})"
         )
     amplitude_dimension = system.inputs.signals[system.inputs.index(name)].unit
     dimension = {"rad": "angle", "m/s": "speed", "-": "dimensionless"}[amplitude_dimension]
@@ -103,5 +118,4 @@ def parse_input(text: str, system: System, speed: float) -> tuple[str, Callable[
     if kind == "one_minus_cosine":
         kwargs["speed"] = speed
         return name, lambda times: one_minus_cosine(np.asarray(times), **kwargs)
-    function = _FUNCTIONS[kind]
     return name, lambda times: function(np.asarray(times), **kwargs)

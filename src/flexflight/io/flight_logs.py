@@ -20,7 +20,7 @@ import scipy.io
 import xarray as xr
 
 from flexflight.errors import FlexflightError
-from flexflight.io.results import atomic_write
+from flexflight.io.results import INPUT_PREFIX, STATE_PREFIX, atomic_write
 from flexflight.io.units import DIMENSIONLESS, DIMENSIONS, UnitsError, to_si
 from flexflight.model.flight_data import FlightData, Maneuver
 
@@ -68,6 +68,21 @@ def si_factor(unit: str) -> tuple[float, str]:
         except UnitsError:
             continue
     raise UnitsError(unit, "a unit of a known dimension (" + ", ".join(DIMENSIONS) + ")")
+
+
+def _resolved(channel_map: Mapping[str, str], columns: Mapping[str, object]) -> dict[str, str]:
+    """``channel_map`` with a name the file lacks taken from its flexflight result-file form
+    (``input_elevator`` for ``elevator``, ``state_u`` for ``u``), so that what ``flexflight
+    simulate`` writes reads back by signal name."""
+    resolved = {}
+    for file_name, name in channel_map.items():
+        if file_name not in columns:
+            for prefixed in (INPUT_PREFIX + file_name, STATE_PREFIX + file_name):
+                if prefixed in columns:
+                    file_name = prefixed
+                    break
+        resolved[file_name] = name
+    return resolved
 
 
 def _flight_data(
@@ -135,7 +150,8 @@ def read_csv(
     file = Path(path)
     frame = pd.read_csv(file)
     columns = {str(c): frame[c].to_numpy() for c in frame.columns}
-    return _flight_data(file, columns, time, time_unit, channel_map, units or {}, maneuvers, "csv")
+    mapped = _resolved(channel_map, columns)
+    return _flight_data(file, columns, time, time_unit, mapped, units or {}, maneuvers, "csv")
 
 
 def read_netcdf(
@@ -175,9 +191,10 @@ def read_netcdf(
         time_unit = str(dataset["time"].attrs.get("units", "s"))
         stored = _stored_maneuvers(dataset, file)
     given = dict(units or {})
-    merged = {n: given.get(n, found.get(f, "-")) for f, n in channel_map.items()}
+    mapped = _resolved(channel_map, columns)
+    merged = {n: given.get(n, found.get(f, "-")) for f, n in mapped.items()}
     segments = maneuvers or stored
-    return _flight_data(file, columns, "time", time_unit, channel_map, merged, segments, "netcdf")
+    return _flight_data(file, columns, "time", time_unit, mapped, merged, segments, "netcdf")
 
 
 def _stored_maneuvers(dataset: xr.Dataset, file: Path) -> tuple[Maneuver, ...]:

@@ -10,6 +10,11 @@ from pathlib import Path
 import pandas as pd
 import xarray as xr
 
+INPUT_PREFIX = "input_"
+"""Prefix of the input variables of a result file (outputs keep their names)."""
+STATE_PREFIX = "state_"
+"""Prefix of the state variables of a result file."""
+
 
 def atomic_write(path: str | os.PathLike[str], write: Callable[[Path], object]) -> Path:
     """Call ``write(tmp)`` on a temporary file beside ``path``, then rename it into place

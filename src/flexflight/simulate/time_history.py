@@ -13,7 +13,7 @@ import xarray as xr
 from numpy.typing import NDArray
 
 from flexflight.errors import ModelError
-from flexflight.io.results import save_dataset
+from flexflight.io.results import INPUT_PREFIX, STATE_PREFIX, save_dataset
 from flexflight.model.signals import SignalSet
 
 FloatArray = NDArray[np.float64]
@@ -69,8 +69,8 @@ class TimeHistory:
         variables: dict[str, Any] = {}
         for prefix, names, values in (
             ("", self.output_names, self.outputs),
-            ("input_", self.input_names, self.inputs),
-            ("state_", self.state_names, self.states),
+            (INPUT_PREFIX, self.input_names, self.inputs),
+            (STATE_PREFIX, self.state_names, self.states),
         ):
             for k, signal in enumerate(names):
                 variables[prefix + signal.name] = (
@@ -89,7 +89,7 @@ class TimeHistory:
         """Outputs and inputs of one run, indexed by time [s]."""
         data = {n: self.outputs[:, run, k] for k, n in enumerate(self.output_names.names)}
         data.update(
-            {f"input_{n}": self.inputs[:, run, k] for k, n in enumerate(self.input_names.names)}
+            {INPUT_PREFIX + n: self.inputs[:, run, k] for k, n in enumerate(self.input_names.names)}
         )
         return pd.DataFrame(data, index=pd.Index(self.times, name="time"))
 

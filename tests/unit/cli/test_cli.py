@@ -241,3 +241,24 @@ def test_a_diverging_run_stops_with_time_and_state_and_keeps_what_was_computed(t
     kept = xr.open_dataset(out)
     assert 0.0 < float(kept.time[-1]) < 30.0 and np.all(np.isfinite(kept["u"].values))
     kept.close()
+
+
+def test_a_simulated_run_reads_back_into_ident_by_signal_name(tmp_path):
+    out = tmp_path / "run.nc"
+    result = run(
+        "simulate", "waszak-schmidt", "--duration", "20", "--step", "0.02", "--out", str(out),
+        "--input",
+        "elevator=log_sweep(amplitude=0.5deg,f_start=0.1Hz,f_end=2Hz,start=1s,duration=18s)",
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    ident = run("ident", str(out), "--input", "elevator", "--output", "q", "--windows", "10", "--json")
+    assert ident.exit_code == 0, ident.output
+    (pair,) = json.loads(ident.stdout)["pairs"]
+    assert (pair["input"], pair["output"]) == ("elevator", "q")
+    assert max(c for c in pair["coherence"] if c is not None) > 0.9  # noise-free: coherent
+
+
+def test_an_input_without_a_required_key_is_an_error_naming_it():
+    result = run("simulate", "waszak-schmidt", "--input", "elevator=doublet(amplitude=1deg)")
+    assert result.exit_code != 0
+    assert "doublet needs ['start', 'width']" in str(result.exception)
