@@ -320,6 +320,10 @@ def main() -> None:
     warnings.formatwarning = lambda message, category, *_, **__: f"warning: {message}\n"
     try:
         app()
+    except OSError as error:  # a file the command could not read or write
+        where = f"{error.filename}: " if error.filename else ""
+        error_console.print(Text.assemble(("error:", "red"), f" {where}{error.strerror or error}"))
+        raise SystemExit(2) from error
     except FlexflightError as error:  # one line: the message unwrapped, not read as markup
         error_console.print(Text.assemble(("error:", "red"), f" {error}"), soft_wrap=True)
         raise SystemExit(2) from error

@@ -85,6 +85,23 @@ def _resolved(channel_map: Mapping[str, str], columns: Mapping[str, object]) -> 
     return resolved
 
 
+def _numbers(path: Path, channel: str, values: object) -> np.ndarray:
+    """The samples of a channel as floats; a FlightLogError naming the first entry that is
+    not a number (its row counts from 1 after the header)."""
+    column = np.asarray(values, dtype=object).ravel()
+    try:
+        return np.asarray(column, dtype=float)
+    except (TypeError, ValueError):
+        for row, value in enumerate(column, start=1):
+            try:
+                float(value)
+            except (TypeError, ValueError):
+                raise FlightLogError(
+                    f"{path}: channel {channel!r}, sample {row}: {value!r} is not a number"
+                ) from None
+        raise
+
+
 def _flight_data(
     path: Path,
     columns: Mapping[str, np.ndarray],
@@ -107,10 +124,10 @@ def _flight_data(
             factor, si = si_factor(unit)
         except UnitsError as error:
             raise FlightLogError(f"{path}: channel {file_name!r} ({name}): {error}") from error
-        channels[name] = factor * np.asarray(columns[file_name], dtype=float).ravel()
+        channels[name] = factor * _numbers(path, file_name, columns[file_name])
         si_units[name] = si
     time_factor, _ = si_factor(time_unit)
-    times = time_factor * np.asarray(columns[time], dtype=float).ravel()
+    times = time_factor * _numbers(path, time, columns[time])
     metadata = {"source": str(path), "format": kind}
     metadata.update({f"unit_in_file:{n}": u for n, u in units.items()})
     try:
@@ -148,7 +165,10 @@ def read_csv(
         Channels in SI.
     """
     file = Path(path)
-    frame = pd.read_csv(file)
+    try:
+        frame = pd.read_csv(file)
+    except (OSError, ValueError) as error:
+        raise FlightLogError(f"{file}: cannot read as CSV ({error})") from error
     columns = {str(c): frame[c].to_numpy() for c in frame.columns}
     mapped = _resolved(channel_map, columns)
     return _flight_data(file, columns, time, time_unit, mapped, units or {}, maneuvers, "csv")
@@ -177,7 +197,12 @@ def read_netcdf(
         Segments [s] to attach; default: those stored in the file by :func:`write_netcdf`.
     """
     file = Path(path)
-    with xr.open_dataset(file) as dataset:
+    try:
+        opened = xr.open_dataset(file)
+    except (OSError, ValueError) as error:
+        first = str(error).splitlines()[0] if str(error) else type(error).__name__
+        raise FlightLogError(f"{file}: not a readable netCDF/HDF5 file ({first})") from error
+    with opened as dataset:
         if "time" not in dataset.coords:
             raise FlightLogError(
                 f"{file}: no 'time' coordinate; the file has {list(dataset.coords)}"
@@ -256,6 +281,9 @@ def read_mat(
     Parameters are those of :func:`read_csv`, with variable names in place of columns.
     """
     file = Path(path)
-    contents = scipy.io.loadmat(file)
+    try:
+        contents = scipy.io.loadmat(file)
+    except (OSError, ValueError, NotImplementedError) as error:
+        raise FlightLogError(f"{file}: not a readable MATLAB file ({error})") from error
     columns = {k: v for k, v in contents.items() if not k.startswith("__")}
     return _flight_data(file, columns, time, time_unit, channel_map, units or {}, maneuvers, "mat")

@@ -16,6 +16,8 @@ import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 
+from flexflight.errors import ModelError
+
 Array = NDArray[Any]
 
 
@@ -272,21 +274,24 @@ def from_csv(path: str | Path, column: str, time_column: str = "time") -> tuple[
 
     Raises
     ------
-    ValueError
-        If a column is missing (the message names the file, the column and
-        the available columns) or holds non-numeric entries.
+    ModelError
+        If the file cannot be read, a column is missing (the message names the file, the
+        column and the available columns) or holds non-numeric entries.
     """
-    frame = pd.read_csv(path)
+    try:
+        frame = pd.read_csv(path)
+    except (OSError, ValueError) as error:
+        raise ModelError(f"{path}: cannot read a CSV signal file ({error})") from error
     available = [str(name) for name in frame.columns]
     for name in (time_column, column):
         if name not in frame.columns:
-            raise ValueError(f"{path}: no column {name!r}; available columns: {available}")
+            raise ModelError(f"{path}: no column {name!r}; available columns: {available}")
     try:
         return (
             frame[time_column].to_numpy(dtype=float),
             frame[column].to_numpy(dtype=float),
         )
     except ValueError as error:
-        raise ValueError(
+        raise ModelError(
             f"{path}: columns {time_column!r} and {column!r} must be numeric ({error})"
         ) from error

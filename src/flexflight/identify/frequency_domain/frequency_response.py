@@ -438,8 +438,20 @@ def estimate_frequency_response(
             raise IdentificationError(
                 f"channel {name!r} has shape {column.shape}, times have {t.shape}"
             )
+        bad = np.flatnonzero(~np.isfinite(column))
+        if bad.size:
+            raise IdentificationError(
+                f"channel {name!r}: sample {bad[0]} (t = {t[bad[0]]:.6g} s) is {column[bad[0]]}; "
+                f"{bad.size} non-finite samples in all: cut them out or fill them first"
+            )
         columns.append(column)
     data = _detrend(np.column_stack(columns), t)
+    for k, name in enumerate(input_names):
+        if not np.any(np.abs(data[:, k]) > 1e-12 * max(1.0, float(np.max(np.abs(columns[k]))))):
+            raise IdentificationError(
+                f"input {name!r} does not vary over the record (after detrending): nothing "
+                "excites the response; choose the maneuvers where it moves"
+            )
     lengths = np.sort(np.asarray(window_lengths, dtype=float))
     record = t.size * dt
     if lengths.size == 0 or lengths[0] <= 4 * dt or lengths[-1] > record * (1 + 1e-9):
