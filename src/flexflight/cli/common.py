@@ -12,11 +12,12 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any, get_args
 
 import typer
-from rich.console import Console
 
 from flexflight.errors import FlexflightError
 
 if TYPE_CHECKING:
+    from rich.console import Console
+
     from flexflight.assembly.options import ModeSelection
     from flexflight.assembly.system import System
     from flexflight.model.aircraft import Aircraft
@@ -31,9 +32,31 @@ Every command takes the aircraft (catalog name or file), --mass-case,
 
 # plain click help: rich help formatting imports markdown-it and doubles the start-up time
 app = typer.Typer(add_completion=False, no_args_is_help=True, help=HELP, rich_markup_mode=None)
-# data and messages are printed as they are: no rich markup ("[unit]" stays), no emoji codes
-console = Console(markup=False, emoji=False, highlight=False)
-error_console = Console(stderr=True, markup=False, emoji=False, highlight=False)
+class LazyConsole:
+    """A rich :class:`~rich.console.Console` made on first use: importing rich costs about a
+    third of ``flexflight --help``, which prints nothing through it."""
+
+    def __init__(self, stderr: bool = False) -> None:
+        self._stderr = stderr
+        self._console: Console | None = None
+
+    @property
+    def rich(self) -> Console:
+        """The console itself (for rich objects that need one, such as progress bars)."""
+        if self._console is None:
+            from rich.console import Console
+
+            # data and messages print as they are: no markup ("[unit]" stays), no emoji codes
+            self._console = Console(stderr=self._stderr, markup=False, emoji=False, highlight=False)
+        return self._console
+
+    def print(self, *objects: Any, **options: Any) -> None:
+        """:meth:`rich.console.Console.print` on the console."""
+        self.rich.print(*objects, **options)
+
+
+console = LazyConsole()
+error_console = LazyConsole(stderr=True)
 
 AircraftArg = Annotated[str, typer.Argument(help="catalog name or aircraft file (.yaml)")]
 MassCase = Annotated[str | None, typer.Option("--mass-case", help="mass case name")]

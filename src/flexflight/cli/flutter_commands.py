@@ -97,7 +97,8 @@ def flutter(
         h = catalog.REFERENCE_CONDITIONS[system.aircraft.name][1]
     else:
         raise FlexflightError(f"{system.aircraft.name} has no reference condition: give --altitude")
-    with Progress(console=error_console, transient=True, disable=v.size <= PROGRESS_POINTS) as bar:
+    quiet = v.size <= PROGRESS_POINTS
+    with Progress(console=error_console.rich, transient=True, disable=quiet) as bar:
         task = bar.add_task("flutter sweep", total=v.size)
         result = flutter_sweep(
             system,

@@ -236,7 +236,7 @@ def simulate_command(
         for name, values in gusts.items():
             signals[name] = values + (commands[name](times) if name in commands else 0.0)
     compiled = importlib.util.find_spec("numba") is not None  # the kernel when installed
-    with Progress(console=error_console, transient=True, disable=as_json) as bar:
+    with Progress(console=error_console.rich, transient=True, disable=as_json) as bar:
         task = bar.add_task("simulating", total=1.0)
         try:
             th = run_simulation(
