@@ -314,19 +314,23 @@ def main() -> None:
     """Entry point with clean error messages instead of tracebacks."""
     import warnings
 
-    from rich.text import Text
-
     # a warning is one line, like an error: what happened, not the source line that warned
     warnings.formatwarning = lambda message, category, *_, **__: f"warning: {message}\n"
     try:
         app()
     except OSError as error:  # a file the command could not read or write
         where = f"{error.filename}: " if error.filename else ""
-        error_console.print(Text.assemble(("error:", "red"), f" {where}{error.strerror or error}"))
+        _print_error(f"{where}{error.strerror or error}")
         raise SystemExit(2) from error
     except FlexflightError as error:  # one line: the message unwrapped, not read as markup
-        error_console.print(Text.assemble(("error:", "red"), f" {error}"), soft_wrap=True)
+        _print_error(str(error))
         raise SystemExit(2) from error
+
+
+def _print_error(message: str) -> None:
+    from rich.text import Text
+
+    error_console.print(Text.assemble(("error:", "red"), f" {message}"), soft_wrap=True)
 
 
 if __name__ == "__main__":
