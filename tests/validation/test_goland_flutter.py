@@ -37,13 +37,18 @@ Reference values and tolerances:
 from __future__ import annotations
 
 import importlib.util
+import warnings
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 import flexflight.catalog
-from flexflight.analysis.stability.clamped_wing import pk_analysis, state_space_onsets
+from flexflight.analysis.stability.clamped_wing import (
+    PKConvergenceWarning,
+    pk_analysis,
+    state_space_onsets,
+)
 from flexflight.compose.fem import solve_modes
 from flexflight.compose.strip import Quadrature
 from flexflight.compose.unsteady import finite_state_wing, quasi_steady_matrices
@@ -125,3 +130,60 @@ def test_divergence_and_quasi_steady_flutter(wing) -> None:
     assert kinds["divergence"].speed == pytest.approx(np.sqrt(2 * q_d / RHO), rel=1e-3)
     assert kinds["flutter"].mode == "mode2"
     assert kinds["flutter"].speed < 0.6 * FLUTTER_SPEED
+
+
+# Coarse and offset speed grids (START, STOP, COUNT of numpy.linspace, the CLI's --speeds):
+# each p-k branch takes its own root of each p-k matrix (exclusive assignment), so the onsets
+# do not depend on the grid. Regression against the fine grid 20:280:261 (measured: flutter
+# 137.030 m/s, 70.04 rad/s, mode2; divergence 252.502 m/s, twist of mode2), to 0.1 %: the
+# refinement converges to 1e-6 m/s and the branch it follows is the same, so the grids agree
+# to ~1e-8 (the 0.1 % is the bound). Before the exclusive assignment, 20:280:5 gave
+# the flutter twice and lost the divergence, 20:280:7 added a flutter at 144.2 m/s and
+# 120:300:4 one at 160.0 m/s.
+COARSE_GRIDS = ((20.0, 280.0, 5), (20.0, 280.0, 7), (120.0, 300.0, 4))
+
+
+@pytest.fixture(scope="module")
+def fine_pk(wing):
+    basis, surfaces = wing
+    return pk_analysis(basis, surfaces, RHO, np.linspace(20.0, 280.0, 261), quadrature=QUADRATURE)
+
+
+def summary(onsets):
+    return [(o.type, o.mode, o.direction) for o in onsets]
+
+
+def test_fine_grid_pk_finds_flutter_then_torsional_divergence(fine_pk) -> None:
+    assert fine_pk.converged.all() and fine_pk.unstable_at_start == ()
+    assert summary(fine_pk.crossings) == [
+        ("flutter", "mode2", "destabilizing"),
+        ("divergence", "mode2", "destabilizing"),  # labelled by its twist, not its branch
+    ]
+    divergence = fine_pk.crossings[1]
+    # the quasi-static closed form of test_divergence_and_quasi_steady_flutter, 0.2 % in q̄
+    assert divergence.speed == pytest.approx(252.3, rel=1e-3)
+
+
+@pytest.mark.parametrize(("start", "stop", "count"), COARSE_GRIDS)
+def test_coarse_grids_give_the_fine_grid_onsets(wing, fine_pk, start, stop, count) -> None:
+    basis, surfaces = wing
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", PKConvergenceWarning)
+        result = pk_analysis(
+            basis, surfaces, RHO, np.linspace(start, stop, count), quadrature=QUADRATURE
+        )
+    assert result.converged.all()
+    assert summary(result.crossings) == summary(fine_pk.crossings)
+    for coarse, fine in zip(result.crossings, fine_pk.crossings, strict=True):
+        assert coarse.speed == pytest.approx(fine.speed, rel=1e-3)
+        assert coarse.frequency == pytest.approx(fine.frequency, rel=1e-3, abs=1e-9)
+
+
+def test_sweep_starting_above_flutter_says_so_and_finds_divergence(wing, fine_pk) -> None:
+    basis, surfaces = wing
+    result = pk_analysis(basis, surfaces, RHO, np.linspace(140.0, 280.0, 29), quadrature=QUADRATURE)
+    assert result.unstable_at_start == ("mode2",)  # flutter (137 m/s) lies below the sweep
+    assert result.flutter is None
+    assert summary(result.crossings) == [("divergence", "mode2", "destabilizing")]
+    assert result.crossings[0].speed == pytest.approx(fine_pk.crossings[1].speed, rel=1e-3)
+    assert result.to_dict()["unstable_at_start"] == ["mode2"]

@@ -17,11 +17,18 @@ closely (1 %).
 
 from __future__ import annotations
 
+import dataclasses
+import warnings
+
 import numpy as np
 import pytest
 
 from flexflight import catalog
-from flexflight.analysis.stability.clamped_wing import pk_analysis, state_space_onsets
+from flexflight.analysis.stability.clamped_wing import (
+    PKConvergenceWarning,
+    pk_analysis,
+    state_space_onsets,
+)
 from flexflight.compose.fem import solve_modes
 from flexflight.compose.unsteady import JONES_WAGNER, finite_state_wing, quasi_steady_matrices
 from flexflight.model.lifting_surface import LiftingSurface
@@ -58,3 +65,67 @@ def test_finite_state_agrees_with_pk(wing) -> None:  # type: ignore[no-untyped-d
     assert flutter.speed == pytest.approx(32.21, rel=0.03)
     qd = quasi_steady_matrices(basis, [surface]).divergence_dynamic_pressure()
     assert np.sqrt(2 * qd / DENSITY) == pytest.approx(37.29, rel=0.01)
+
+
+# The torsion branch (mode3, 31.06 rad/s in vacuo) and the in-plane bending branch (mode4,
+# 31.72 rad/s, no aerodynamic damping) start 2 % apart. Before the exclusive assignment the
+# torsion branch snapped onto the in-plane root on these grids and on 2 and 4 elements, and
+# p-k reported no flutter with every point "converged". Regression against the fine grid
+# SPEEDS (measured: flutter 32.522 m/s, 22.38 rad/s, mode3; divergence 37.172 m/s, twist of
+# mode3), to 0.1 % (the issue's bound; measured agreement ~1e-8).
+GRIDS = ((10.0, 45.0, 71), (20.0, 45.0, 26), (5.0, 45.0, 5), (5.0, 45.0, 3))
+
+
+def summary(result):  # type: ignore[no-untyped-def]
+    return [(o.type, o.mode, o.direction) for o in result.crossings]
+
+
+@pytest.fixture(scope="module")
+def fine_pk(wing):  # type: ignore[no-untyped-def]
+    basis, surface = wing
+    return pk_analysis(basis, [surface], DENSITY, SPEEDS)
+
+
+@pytest.mark.parametrize(("start", "stop", "count"), GRIDS)
+def test_coarse_and_late_grids_give_the_fine_grid_onsets(wing, fine_pk, start, stop, count):  # type: ignore[no-untyped-def]
+    basis, surface = wing
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", PKConvergenceWarning)
+        result = pk_analysis(basis, [surface], DENSITY, np.linspace(start, stop, count))
+    assert result.converged.all() and result.diagnostics["duplicate_points"] == 0
+    assert (
+        summary(result)
+        == summary(fine_pk)
+        == [
+            ("flutter", "mode3", "destabilizing"),
+            ("divergence", "mode3", "destabilizing"),  # the twist of the 1st torsion mode
+        ]
+    )
+    for coarse, fine in zip(result.crossings, fine_pk.crossings, strict=True):
+        assert coarse.speed == pytest.approx(fine.speed, rel=1e-3)
+        assert coarse.frequency == pytest.approx(fine.frequency, rel=1e-3, abs=1e-9)
+
+
+@pytest.mark.parametrize("elements", [2, 4])
+def test_pk_finds_the_flutter_of_the_finite_state_model_on_coarse_meshes(elements):  # type: ignore[no-untyped-def]
+    """On 2 and 4 elements (where the in-plane and torsion modes are closer or swap order)
+    p-k and Jones' finite state agree. Tolerance 1 %: the two-lag approximation of C(k)
+    against Theodorsen's function, 0.45 % on 16 elements (32.52 against 32.67 m/s)."""
+    structure = catalog.load_structure("hale-wing")
+    (member,) = structure.members
+    positions = np.linspace(member.node_positions[0], member.node_positions[-1], elements + 1)
+    names = ("wing_0", *(f"wing_{i}" for i in range(1, elements + 1)))
+    member = dataclasses.replace(
+        member, node_names=names, node_positions=positions, sections=member.sections[:1] * elements
+    )
+    structure = dataclasses.replace(structure, members=(member,), stations=(), clamped=("wing_0",))
+    basis = solve_modes(structure, None, 6).basis
+    surface = LiftingSurface("wing", names, np.full(len(names), 1.0), np.full(len(names), 0.25))
+    pk = pk_analysis(basis, [surface], DENSITY, SPEEDS)
+    model = finite_state_wing(basis, [surface], JONES_WAGNER)
+    finite = state_space_onsets(lambda v: model.model(v, DENSITY).a, SPEEDS, basis)
+    expected = next(o for o in finite if o.type == "flutter")
+    assert pk.flutter is not None and pk.converged.all()
+    assert "torsion" in basis.descriptions[basis.names.index(pk.flutter.mode)]
+    assert pk.flutter.speed == pytest.approx(expected.speed, rel=0.01)
+    assert pk.flutter.frequency == pytest.approx(expected.frequency, rel=0.03)

@@ -226,9 +226,17 @@ class ClampedWingMatrices:
         return np.asarray(np.linalg.solve(system, load), dtype=np.float64)
 
     def divergence_dynamic_pressure(self) -> float:
-        """Lowest q̄ [Pa] with det(K − q̄ K_a) = 0; ``inf`` when there is none."""
+        """Lowest q̄ [Pa] with det(K − q̄ K_a) = 0; ``inf`` when there is none.
+
+        The eigenvalues μ = 1/q̄ of K⁻¹ K_a count only above round-off: above
+        ``1e-9`` of the static response per q̄ and radian of onset angle, max |K⁻¹ f_α|
+        [1/Pa]. A basis whose modes do not twist the strips (bending only) has
+        K_a = 0 up to round-off and no divergence.
+        """
         mu = np.linalg.eigvals(np.linalg.solve(self.stiffness, self.aero_stiffness))
-        real = mu.real[(np.abs(mu.imag) <= 1e-9 * np.max(np.abs(mu))) & (mu.real > 0.0)]
+        scale = float(np.max(np.abs(np.linalg.solve(self.stiffness, self.aero_alpha))))
+        significant = mu.real > 1e-9 * scale
+        real = mu.real[(np.abs(mu.imag) <= 1e-9 * np.max(np.abs(mu))) & significant]
         return float(1.0 / np.max(real)) if real.size else float("inf")
 
 

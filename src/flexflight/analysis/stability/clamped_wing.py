@@ -9,19 +9,26 @@ finite-state (:meth:`~flexflight.compose.unsteady.FiniteStateWing.model`)
 models for :func:`state_space_onsets`. Onsets are the
 :class:`~flexflight.analysis.stability.onset.Onset` of the aircraft sweep,
 refined by the same :func:`~flexflight.analysis.stability.onset.refine_crossing`;
-a clamped wing has no rigid-body branches (``rigid_body`` is False) and only
-destabilizing crossings are reported.
+a clamped wing has no rigid-body branches (``rigid_body`` is False). The p-k
+branches take their roots by the exclusive MAC and continuity assignment of the
+aircraft sweep (:func:`~flexflight.analysis.stability.eigen_tracking.assign_roots`)
+and report every crossing, destabilizing and stabilizing; the state-space search
+reports the first flutter and the first divergence onset.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+import warnings
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Any
 
 import numpy as np
 import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
 
+from flexflight.analysis.stability.eigen_tracking import assign_roots
 from flexflight.analysis.stability.onset import Onset, OnsetType, refine_crossing
 from flexflight.compose.strip import DEFAULT_QUADRATURE, Quadrature
 from flexflight.compose.unsteady import (
@@ -31,7 +38,9 @@ from flexflight.compose.unsteady import (
     structural_matrices,
     unsteady_sections,
 )
+from flexflight.core.arrays import read_only
 from flexflight.errors import ModelError
+from flexflight.io.json_values import json_value
 from flexflight.model.lifting_surface import LiftingSurface
 from flexflight.model.modal_basis import ModalBasis
 
@@ -71,6 +80,10 @@ class PKOptions:
             raise ModelError("PKOptions: min_reduced_frequency must be positive")
 
 
+class PKConvergenceWarning(UserWarning):
+    """A p-k branch point did not converge, or two branches met the same root."""
+
+
 @dataclass(frozen=True)
 class PKResult:
     """p-k solution per speed and branch.
@@ -86,10 +99,18 @@ class PKResult:
     eigenvalues
         p = σ + iω [1/s], ``[n_speeds, n_modes]``.
     converged
-        Whether each branch's frequency iteration converged.
-    onsets
-        Flutter and divergence crossings (damping through zero, refined),
-        by speed.
+        Whether each branch's frequency iteration converged (False also where
+        the branch shares its root with another one).
+    crossings
+        Every refined zero crossing of a branch's damping, destabilizing and
+        stabilizing (re-stabilization), flutter and divergence, by speed.
+    unstable_at_start
+        Branches already unstable at the first speed (their onset lies below
+        the sweep, so it is not among the crossings).
+    diagnostics
+        ``unconverged_points``, ``duplicate_points`` (branch points that shared
+        a root with another branch), ``min_mac`` (smallest MAC of an assigned
+        root with its branch's root at the previous speed).
     """
 
     speeds: FloatArray
@@ -97,7 +118,22 @@ class PKResult:
     mode_names: tuple[str, ...]
     eigenvalues: ComplexArray
     converged: NDArray[np.bool_]
-    onsets: tuple[Onset, ...]
+    crossings: tuple[Onset, ...]
+    unstable_at_start: tuple[str, ...] = ()
+    diagnostics: Mapping[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        for name in ("speeds", "eigenvalues"):
+            object.__setattr__(self, name, read_only(getattr(self, name)))
+        converged = np.array(self.converged, dtype=bool)
+        converged.setflags(write=False)
+        object.__setattr__(self, "converged", converged)
+        object.__setattr__(self, "diagnostics", MappingProxyType(dict(self.diagnostics)))
+
+    @property
+    def onsets(self) -> tuple[Onset, ...]:
+        """Destabilizing crossings (stable below the speed, unstable above), by speed."""
+        return tuple(c for c in self.crossings if c.direction == "destabilizing")
 
     @property
     def frequencies(self) -> FloatArray:
@@ -116,33 +152,97 @@ class PKResult:
         """The lowest flutter onset, if any."""
         return next((o for o in self.onsets if o.type == "flutter"), None)
 
+    def to_dict(self) -> dict[str, object]:
+        """JSON-ready dict: ``onsets``, ``restabilizations``, ``unstable_at_start``,
+        ``speeds``, ``branches`` (name, eigenvalues [re, im]) and ``diagnostics``."""
+        return {
+            "density": self.density,
+            "onsets": [o.to_dict() for o in self.onsets],
+            "restabilizations": [
+                c.to_dict() for c in self.crossings if c.direction == "stabilizing"
+            ],
+            "unstable_at_start": list(self.unstable_at_start),
+            "speeds": self.speeds.tolist(),
+            "branches": [
+                {"label": name, "eigenvalues": json_value(row)}
+                for name, row in zip(self.mode_names, self.eigenvalues.T, strict=True)
+            ],
+            "converged": bool(self.converged.all()),
+            "diagnostics": dict(self.diagnostics),
+        }
 
-def _pk_root(
-    s: UnsteadySections,
-    structure: tuple[FloatArray, FloatArray, FloatArray],
-    speed: float,
-    density: float,
-    guess: complex,
-    options: PKOptions,
-) -> tuple[complex, bool]:
-    """One p-k branch at ``speed`` from ``guess``: each iteration takes the root
-    nearest the previous one, until its ω is the one the aerodynamics used."""
-    mass, damping, stiffness = structure
-    floor = options.min_reduced_frequency * speed / float(np.mean(s.semichord))
-    omega, root = max(abs(guess.imag), floor), guess
-    for _ in range(options.max_iterations):
-        forces = harmonic_force_matrix(s, omega, speed, density)
+
+@dataclass(frozen=True)
+class _Branches:
+    """The roots and η-eigenvectors of every branch at one speed, and the prediction
+    at the next: what the exclusive assignment compares new roots with."""
+
+    values: ComplexArray  # [n]
+    vectors: ComplexArray  # [n, n], columns
+    predicted: ComplexArray  # [n]
+
+
+@dataclass(frozen=True)
+class _PK:
+    """The p-k problem of one wing at one density."""
+
+    sections: UnsteadySections
+    structure: tuple[FloatArray, FloatArray, FloatArray]
+    density: float
+    options: PKOptions
+
+    def candidates(self, omega: float, speed: float) -> tuple[ComplexArray, ComplexArray]:
+        """Roots p with Im p ≥ 0 of the p-k matrix at ω, and their η parts (columns)."""
+        mass, damping, stiffness = self.structure
+        forces = harmonic_force_matrix(self.sections, omega, speed, self.density)
         matrix = second_order_state_matrix(
             mass, damping - forces.imag / omega, stiffness - forces.real
         )
-        roots = np.linalg.eigvals(matrix)
-        roots = roots[roots.imag >= 0.0]
-        root = complex(roots[np.argmin(np.abs(roots - root))])
-        new = max(root.imag, floor)
-        if abs(new - omega) <= options.tolerance * max(new, floor):
-            return root, True
-        omega = new
-    return root, False
+        roots, vectors = np.linalg.eig(matrix)
+        upper = roots.imag >= 0.0
+        eta = vectors[: mass.shape[0], upper]
+        norm = np.linalg.norm(eta, axis=0)
+        return roots[upper], eta / np.where(norm > 0, norm, 1.0)
+
+    def branch(
+        self, speed: float, m: int, reference: _Branches
+    ) -> tuple[complex, ComplexArray, bool]:
+        """Branch ``m`` at ``speed``: at each ω, the roots of the p-k matrix are assigned
+        exclusively to all branches (:func:`~flexflight.analysis.stability.eigen_tracking.
+        assign_roots`, MAC and continuity against ``reference``) and branch ``m`` takes
+        its own, until its ω is the one the aerodynamics used (a safeguarded secant
+        on ω). On the real axis (a
+        divergence branch) it takes the larger of its real roots still free."""
+        options = self.options
+        floor = options.min_reduced_frequency * speed / float(np.mean(self.sections.semichord))
+        omega = max(reference.predicted[m].imag, floor)
+        root, vector = complex(reference.predicted[m]), reference.vectors[:, m]
+        last: tuple[float, float] | None = None
+        for _ in range(options.max_iterations):
+            roots, vectors = self.candidates(omega, speed)
+            order, _, _ = assign_roots(
+                reference.values, reference.vectors, reference.predicted, roots, vectors, 1.0
+            )
+            j = int(order[m])
+            if abs(roots[j].imag) <= floor:
+                free = np.setdiff1d(np.arange(roots.size), np.delete(order, m))
+                real = free[np.abs(roots[free].imag) <= floor]
+                j = int(real[np.argmax(roots[real].real)])
+            root, vector = complex(roots[j]), vectors[:, j]
+            new = max(root.imag, floor)
+            change = new - omega
+            if abs(change) <= options.tolerance * max(new, floor):
+                return root, vector, True
+            # secant on ω ↦ Im p(ω) − ω, in the direction of the plain step and at most
+            # half of ω: the plain iteration converges slowly on heavily damped branches
+            step = change
+            if last is not None and last[1] != change:
+                secant = change * (omega - last[0]) / (last[1] - change)
+                if secant / change > 0.0 and abs(secant) <= 0.5 * omega:
+                    step = secant
+            last = (omega, change)
+            omega = max(omega + step, floor)
+        return root, vector, False
 
 
 def _dominant_mode(vector: ComplexArray, basis: ModalBasis) -> str:
@@ -150,6 +250,18 @@ def _dominant_mode(vector: ComplexArray, basis: ModalBasis) -> str:
     n = len(basis.names)
     energy = basis.generalized_masses * basis.frequencies**2 * np.abs(vector[:n]) ** 2
     return basis.names[int(np.argmax(energy))]
+
+
+def _twist_mode(vector: ComplexArray, sections: UnsteadySections, basis: ModalBasis) -> str:
+    """The mode that contributes the most twist (rms over the strips) to ``vector``."""
+    rms = np.sqrt(sections.weight @ sections.twist**2)
+    return basis.names[int(np.argmax(rms * np.abs(vector[: len(basis.names)])))]
+
+
+def _sign(damping: FloatArray) -> NDArray[np.int_]:
+    """+1 damped, −1 unstable, 0 neutral (|ζ| ≤ NEUTRAL_DAMPING: undamped in-plane bending
+    only crosses zero by round-off)."""
+    return np.where(damping > NEUTRAL_DAMPING, 1, np.where(damping < -NEUTRAL_DAMPING, -1, 0))
 
 
 def pk_analysis(
@@ -163,12 +275,18 @@ def pk_analysis(
     """p-k flutter analysis of a clamped wing with Theodorsen strip aerodynamics.
 
     At each speed, each branch solves (p² M + p (D − Im H(ω)/ω) + K − Re H(ω)) η = 0
-    for the root nearest the branch's root at the previous speed and iterates
-    until ω = Im p (Hassig 1971, J. Aircraft 8(11), the p-k method). Onsets
-    are where a branch's damping changes sign, refined by
+    and iterates until ω = Im p (Hassig 1971, J. Aircraft 8(11), the p-k method).
+    The roots of each p-k matrix are assigned to the branches exclusively, by
+    the MAC and continuity cost of the aircraft sweep's eigenvalue tracking
+    (:func:`~flexflight.analysis.stability.eigen_tracking.assign_roots`), so two
+    branches never take the same root. Every change of sign of a branch's
+    damping is a crossing, refined by
     :func:`~flexflight.analysis.stability.onset.refine_crossing` on the real
-    part of the continued branch; a branch whose frequency is below 1 % of its
-    in-vacuo value there is a divergence.
+    part of the branch continued from the bracket (each trial speed assigns the
+    roots against the branches interpolated between the two sweep points). A
+    crossing on the real axis is a divergence, named after the mode that gives
+    its root the most twist (its dominant motion, whatever branch reached the
+    axis); a flutter crossing is named after its branch.
 
     Parameters
     ----------
@@ -179,7 +297,9 @@ def pk_analysis(
     density
         Air density [kg/m^3].
     speeds
-        Increasing airspeeds [m/s], > 0; the first should be well below flutter.
+        Increasing airspeeds [m/s], > 0. Branches start from the in-vacuo
+        modes at the first speed; those unstable there are listed in
+        :attr:`PKResult.unstable_at_start`.
     options
         Iteration settings.
     quadrature
@@ -188,63 +308,124 @@ def pk_analysis(
     Returns
     -------
     PKResult
+
+    Warns
+    -----
+    PKConvergenceWarning
+        When a branch point does not converge or two branches share a root.
     """
     speeds = np.asarray(speeds, dtype=float)
     if speeds.ndim != 1 or speeds.size < 2 or np.any(speeds <= 0) or np.any(np.diff(speeds) <= 0):
         raise ModelError("pk_analysis: speeds must increase strictly and be positive")
-    s = unsteady_sections(basis, surfaces, quadrature)
-    structure = structural_matrices(basis)
+    problem = _PK(
+        unsteady_sections(basis, surfaces, quadrature), structural_matrices(basis), density, options
+    )
     n = len(basis.names)
     roots = np.zeros((speeds.size, n), dtype=complex)
+    vectors = np.zeros((speeds.size, n, n), dtype=complex)
     converged = np.zeros((speeds.size, n), dtype=bool)
-    guesses = [complex(0.0, w) for w in basis.frequencies]
+    in_vacuo = 1j * basis.frequencies.astype(complex)
+    reference = _Branches(in_vacuo, np.eye(n, dtype=complex), in_vacuo)
+    min_mac = 1.0
+    duplicates = 0
     for i, speed in enumerate(speeds):
         for m in range(n):
-            roots[i, m], converged[i, m] = _pk_root(
-                s, structure, float(speed), density, guesses[m], options
+            roots[i, m], vectors[i, :, m], converged[i, m] = problem.branch(
+                float(speed), m, reference
             )
-            guesses[m] = complex(roots[i, m])
-    onsets: list[Onset] = []
+        previous = reference
+        same = np.abs(roots[i][:, None] - roots[i][None, :]) <= 1e3 * options.tolerance * (
+            np.abs(roots[i][:, None]) + 1.0
+        )
+        shared = same.sum(axis=1) > 1
+        duplicates += int(shared.sum())
+        converged[i] &= ~shared
+        mac_now = np.abs(np.sum(previous.vectors.conj() * vectors[i], axis=0)) ** 2
+        min_mac = min(min_mac, float(np.min(mac_now)))
+        if i >= 1:
+            t = (speeds[i + 1] - speed) / (speed - speeds[i - 1]) if i + 1 < speeds.size else 0.0
+            predicted = roots[i] + t * (roots[i] - roots[i - 1])
+        else:
+            predicted = roots[i]
+        reference = _Branches(roots[i].copy(), vectors[i].copy(), predicted)
+    bad = [
+        f"{basis.names[m]} at {speeds[i]:g} m/s"
+        for i, m in zip(*np.nonzero(~converged), strict=True)
+    ]
+    if bad:
+        warnings.warn(
+            f"pk_analysis: {len(bad)} branch point(s) did not converge or share a root with "
+            f"another branch: {', '.join(bad[:6])}{' ...' if len(bad) > 6 else ''}; "
+            "raise PKOptions.max_iterations or refine the speed grid",
+            PKConvergenceWarning,
+            stacklevel=2,
+        )
     damping = -roots.real / np.maximum(np.abs(roots), 1e-300)
+    sign = _sign(damping)
+    crossings: list[Onset] = []
     for m in range(n):
-        # a branch without aerodynamic or structural damping (strip theory gives
-        # in-plane bending none) only crosses zero by round-off: not an onset
-        crossing = np.flatnonzero(
-            (damping[:-1, m] > NEUTRAL_DAMPING) & (damping[1:, m] <= -NEUTRAL_DAMPING)
-        )
-        if crossing.size == 0:
-            continue
-        i = int(crossing[0])
-        start = complex(roots[i, m])
-
-        def branch_root(speed: float, start: complex = start) -> complex:
-            return _pk_root(s, structure, speed, density, start, options)[0]
-
-        refined = refine_crossing(
-            branch_root, float(speeds[i]), float(speeds[i + 1]), PK_SPEED_TOLERANCE
-        )
-        root = refined.value
-        kind: OnsetType = "divergence" if root.imag < 0.01 * basis.frequencies[m] else "flutter"
-        onsets.append(
-            Onset(
-                type=kind,
-                speed=refined.speed,
-                frequency=0.0 if kind == "divergence" else root.imag,
-                mode=basis.names[m],
-                direction="destabilizing",
-                rigid_body=False,
-                bracket=refined.bracket,
-                real_part=root.real,
-                evaluations=refined.evaluations,
+        for k in np.flatnonzero(sign[:-1, m] * sign[1:, m] < 0):
+            crossings.append(
+                _refine_pk(problem, basis, speeds, roots, vectors, int(k), m, sign[k, m] > 0)
             )
-        )
     return PKResult(
         speeds=speeds,
         density=density,
         mode_names=basis.names,
         eigenvalues=roots,
         converged=converged,
-        onsets=tuple(sorted(onsets, key=lambda o: o.speed)),
+        crossings=tuple(sorted(crossings, key=lambda o: (o.speed, o.mode))),
+        unstable_at_start=tuple(basis.names[m] for m in np.flatnonzero(sign[0] < 0)),
+        diagnostics={
+            "unconverged_points": int((~converged).sum()),
+            "duplicate_points": duplicates,
+            "min_mac": min_mac,
+        },
+    )
+
+
+def _refine_pk(
+    problem: _PK,
+    basis: ModalBasis,
+    speeds: FloatArray,
+    roots: ComplexArray,
+    vectors: ComplexArray,
+    i: int,
+    m: int,
+    destabilizing: bool,
+) -> Onset:
+    """The crossing of branch ``m`` between speeds ``i`` and ``i + 1``, following the branch."""
+    low, high = float(speeds[i]), float(speeds[i + 1])
+    found: dict[float, ComplexArray] = {}
+
+    def branch_root(speed: float) -> complex:
+        t = (speed - low) / (high - low)
+        near = i if t <= 0.5 else i + 1
+        reference = _Branches(roots[near], vectors[near], (1.0 - t) * roots[i] + t * roots[i + 1])
+        root, vector, _ = problem.branch(speed, m, reference)
+        found[speed] = vector
+        return root
+
+    refined = refine_crossing(branch_root, low, high, PK_SPEED_TOLERANCE)
+    root = refined.value
+    floor = (
+        problem.options.min_reduced_frequency
+        * refined.speed
+        / float(np.mean(problem.sections.semichord))
+    )
+    divergence = abs(root.imag) <= 1.001 * floor
+    return Onset(
+        type="divergence" if divergence else "flutter",
+        speed=refined.speed,
+        frequency=0.0 if divergence else root.imag,
+        mode=_twist_mode(found[refined.speed], problem.sections, basis)
+        if divergence
+        else basis.names[m],
+        direction="destabilizing" if destabilizing else "stabilizing",
+        rigid_body=False,
+        bracket=refined.bracket,
+        real_part=root.real,
+        evaluations=refined.evaluations,
     )
 
 

@@ -167,7 +167,7 @@ class TrackedSweep:
             ]
         else:
             predicted = self.all_eigenvalues[:, index]
-        order, _, _ = _assign(
+        order, _, _ = assign_roots(
             self.all_eigenvalues[:, index],
             self.vectors[index],
             predicted,
@@ -248,7 +248,7 @@ def track(
             predicted = values[k - 1] + t * (values[k - 1] - values[k - 2])
         else:
             predicted = values[k - 1]
-        order, assigned_mac, jump = _assign(
+        order, assigned_mac, jump = assign_roots(
             values[k - 1], vectors[k - 1], predicted, values[k], vectors[k], continuity_weight
         )
         values[k], vectors[k] = values[k][order], vectors[k][:, order]
@@ -310,7 +310,7 @@ def _scaled(
     return np.asarray(sub / np.where(norm > 0, norm, 1.0))
 
 
-def _assign(
+def assign_roots(
     previous: ComplexArray,
     previous_vectors: ComplexArray,
     predicted: ComplexArray,
@@ -318,7 +318,32 @@ def _assign(
     vectors: ComplexArray,
     weight: float,
 ) -> tuple[NDArray[np.intp], FloatArray, FloatArray]:
-    """Order of ``values`` that continues each branch; the assigned MAC and continuity terms."""
+    """Exclusive assignment of new roots to branches (the cost of the module notes).
+
+    Used by :func:`track` and by the p-k branches of
+    :func:`flexflight.analysis.stability.clamped_wing.pk_analysis`.
+
+    Parameters
+    ----------
+    previous
+        λ of each of the ``n`` branches at the previous point [1/s].
+    previous_vectors
+        Their unit eigenvectors as columns [n_basis, n].
+    predicted
+        λ̂ predicted for each branch at the new point [n] [1/s].
+    values
+        The ``m >= n`` candidate roots at the new point [1/s].
+    vectors
+        Their eigenvectors as columns [n_basis, m].
+    weight
+        Weight ``w`` of the continuity term.
+
+    Returns
+    -------
+    order, mac, distance
+        ``values[order[i]]`` continues branch ``i`` (distinct indices); the
+        MAC and the continuity term of each assigned pair.
+    """
     correlation = modal_assurance.mac(previous_vectors, vectors)
     floor = _FLOOR * max(float(np.max(np.abs(values))), 1.0)
     reference = np.maximum(np.maximum(np.abs(previous), np.abs(predicted)), floor)
@@ -327,7 +352,7 @@ def _assign(
     rows, columns = scipy.optimize.linear_sum_assignment(cost)
     order = np.empty_like(columns)
     order[rows] = columns
-    index = np.arange(values.size)
+    index = np.arange(previous.size)
     return order, correlation[index, order], distance[index, order]
 
 

@@ -5,15 +5,18 @@ and tests/validation/test_{goland,hale}_flutter.py; here: the onsets carry the f
 aircraft sweep's onsets, and the names' old home still imports them for one release.
 """
 
+import dataclasses
 import importlib
 
 import numpy as np
 import pytest
 import scipy.linalg
 
+from flexflight import catalog
 from flexflight.analysis.stability import clamped_wing, onset
+from flexflight.compose.fem import solve_modes
 from flexflight.compose.strip import Quadrature
-from flexflight.compose.unsteady import finite_state_wing
+from flexflight.compose.unsteady import finite_state_wing, quasi_steady_matrices
 from flexflight.core import modal_assurance
 from flexflight.model.lifting_surface import LiftingSurface
 from flexflight.model.modal_basis import ModalBasis
@@ -80,3 +83,50 @@ def test_moved_names_import_from_their_old_module_with_a_warning(old, name, new)
     assert value is getattr(new, name)
     with pytest.raises(AttributeError):
         module.no_such_name  # noqa: B018
+
+
+def test_a_branch_point_that_does_not_converge_warns() -> None:
+    basis, wing = section()
+    options = clamped_wing.PKOptions(max_iterations=1)
+    with pytest.warns(clamped_wing.PKConvergenceWarning, match="did not converge"):
+        result = clamped_wing.pk_analysis(
+            basis, [wing], RHO, [50.0, 100.0], options, quadrature=Quadrature(1)
+        )
+    assert not result.converged.all()
+    assert result.diagnostics["unconverged_points"] == int((~result.converged).sum())
+    assert result.to_dict()["converged"] is False
+
+
+def test_branches_take_distinct_roots_and_every_crossing_is_reported() -> None:
+    basis, wing = section()
+    speeds = np.linspace(20.0, 200.0, 10)
+    result = clamped_wing.pk_analysis(basis, [wing], RHO, speeds, quadrature=Quadrature(1))
+    for row in result.eigenvalues:
+        assert abs(row[0] - row[1]) > 1e-3 * abs(row).max()
+    assert result.diagnostics["duplicate_points"] == 0
+    assert result.onsets == tuple(c for c in result.crossings if c.direction == "destabilizing")
+    data = result.to_dict()
+    assert [o["speed"] for o in data["onsets"]] == [o.speed for o in result.onsets]  # type: ignore[index]
+
+
+def test_bending_only_basis_has_no_divergence() -> None:
+    """K_a of modes that do not twist the strips is round-off (~1e-15 m^3): no divergence,
+    not the q̄ = 1/round-off (~1e19 Pa) of the eigenvalue that round-off leaves."""
+    structure = catalog.load_structure("hale-wing")
+    full = solve_modes(structure, None, 6).basis
+    keep = [i for i, d in enumerate(full.descriptions) if "torsion" not in d]
+    basis = dataclasses.replace(
+        full,
+        names=tuple(full.names[i] for i in keep),
+        frequencies=full.frequencies[keep],
+        generalized_masses=full.generalized_masses[keep],
+        shapes=full.shapes[:, :, keep],
+        symmetry=tuple(full.symmetry[i] for i in keep),
+        descriptions=tuple(full.descriptions[i] for i in keep),
+        damping=full.damping[keep],
+    )
+    nodes = structure.members[0].node_names
+    wing = LiftingSurface("wing", nodes, np.full(len(nodes), 1.0), np.full(len(nodes), 0.25))
+    assert quasi_steady_matrices(basis, [wing]).divergence_dynamic_pressure() == np.inf
+    twisting = quasi_steady_matrices(full, [wing]).divergence_dynamic_pressure()
+    assert np.isfinite(twisting) and twisting > 0.0
