@@ -1,9 +1,19 @@
-"""``flexflight flutter``: speed sweep with tracked eigenvalues and refined onsets."""
+"""``flexflight flutter``: speed sweep with tracked eigenvalues and refined onsets.
+
+For an aircraft (catalog name or aircraft file): the re-trimmed sweep of
+:func:`~flexflight.analysis.stability.flutter.flutter_sweep`. For a clamped wing
+(catalog structure ``goland-wing``, ``hale-wing``, or a structure file): the
+p-k analysis (``--aerodynamics theodorsen``) or the onsets of the quasi-steady or
+finite-state (R. T. Jones) strip models of
+:mod:`flexflight.analysis.stability.clamped_wing`, on its in-vacuo modes. Both
+print the same ``{"onsets": [...]}`` JSON.
+"""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
@@ -39,6 +49,38 @@ PlotPath = Annotated[
     Path | None,
     typer.Option("--plot", help="figure prefix: writes PREFIX_vg, _vf, _locus (.png, .svg)"),
 ]
+Aerodynamics = Annotated[
+    str | None,
+    typer.Option(
+        "--aerodynamics",
+        help="clamped wings: quasi-steady, theodorsen (p-k, default) or finite-state",
+    ),
+]
+Chord = Annotated[
+    str | None,
+    typer.Option("--chord", help="clamped wing files: strip chord (catalog wings: their own)"),
+]
+AcOffset = Annotated[
+    str | None,
+    typer.Option(
+        "--ac-offset",
+        help="clamped wing files: aerodynamic centre ahead of the elastic axis (catalog: own)",
+    ),
+]
+WingModes = Annotated[
+    int, typer.Option("--wing-modes", help="clamped wings: in-vacuo modes of the basis")
+]
+
+#: Strip geometry of the catalog clamped wings: chord [m], a.c. ahead of the elastic axis [m]
+#: (a.c. at 25 % chord), and the density [kg/m^3] of their published cases (the structure
+#: files' provenance notes; Goland 1945 at sea level, Patil, Hodges & Cesnik 2001 at 20 km);
+#: --altitude replaces the density by the ISA one.
+CLAMPED_WINGS: dict[str, tuple[float, float, float]] = {
+    "goland-wing": (1.8288, (0.33 - 0.25) * 1.8288, 1.225),
+    "hale-wing": (1.0, 0.25, 0.0889),
+}
+AERODYNAMICS = ("quasi-steady", "theodorsen", "finite-state")
+
 FixedTrim = Annotated[
     bool,
     typer.Option("--fixed-trim", help="linearize about the trim at the first speed, not re-trim"),
@@ -76,19 +118,37 @@ def flutter(
     fixed_trim: FixedTrim = False,
     as_json: Json = False,
     plot: PlotPath = None,
+    aerodynamics: Aerodynamics = None,
+    chord: Chord = None,
+    ac_offset: AcOffset = None,
+    wing_modes: WingModes = 6,
 ) -> None:
     """Flutter and divergence onsets over a speed sweep (re-trimmed at each speed).
 
     Every onset (a tracked branch whose real part turns positive) is listed
     with its type (flutter: complex root, divergence: real root), speed
     [m/s], frequency [rad/s] and the label of its branch, rigid-body branches
-    included.
+    included. A clamped wing (catalog goland-wing, hale-wing or a structure
+    file) is analysed on its in-vacuo modes with strip aerodynamics
+    (--aerodynamics); its JSON has the same "onsets" and, for p-k,
+    "restabilizations" and "unstable_at_start".
     """
     from rich.progress import Progress
 
     from flexflight import catalog
     from flexflight.analysis.stability.flutter import flutter_sweep
 
+    if _is_structure(aircraft):
+        if plot is not None or fixed_trim or mass_case is not None:
+            raise FlexflightError("--plot, --fixed-trim and --mass-case are for aircraft sweeps")
+        wing = _Wing(aerodynamics or "theodorsen", chord, ac_offset, altitude, wing_modes)
+        _clamped_wing(aircraft, speeds, wing, as_json)
+        return
+    if aerodynamics is not None or chord is not None or ac_offset is not None:
+        raise FlexflightError(
+            "--aerodynamics, --chord and --ac-offset are for clamped wings (goland-wing, "
+            "hale-wing or a structure file); an aircraft carries its own aerodynamics"
+        )
     system = system_from(aircraft, mass_case, modes, frequency_scale)
     v = parse_speeds(speeds)
     if altitude is not None:
@@ -152,3 +212,108 @@ def _print(result: FlutterResult) -> None:
     back = [c for c in result.crossings if c.direction == "stabilizing"]
     for c in back:
         console.print(f"restabilizes: {c.mode} ({c.type}) at {c.speed:.3f} m/s")
+
+
+def _is_structure(name: str) -> bool:
+    """A catalog structure name or a structure file (``format: flexflight-structure``)."""
+    from flexflight import catalog
+
+    if name in catalog.structure_names():
+        return True
+    path = Path(name)
+    if not path.is_file():
+        return False
+    if path.name.endswith((".structure.yaml", ".structure.yml")):
+        return True
+    with path.open(encoding="utf-8", errors="replace") as file:
+        return "flexflight-structure" in file.read(4096)
+
+
+@dataclass(frozen=True)
+class _Wing:
+    """The clamped-wing options as given."""
+
+    aerodynamics: str
+    chord: str | None
+    ac_offset: str | None
+    altitude: str | None
+    n_modes: int
+
+
+def _clamped_wing(name: str, speeds: str, wing: _Wing, as_json: bool) -> None:
+    import numpy as np
+
+    from flexflight import catalog
+    from flexflight.analysis.stability.clamped_wing import pk_analysis, state_space_onsets
+    from flexflight.compose.fem import solve_modes
+    from flexflight.compose.unsteady import finite_state_wing, quasi_steady_matrices
+    from flexflight.core.atmosphere import isa
+    from flexflight.io.structure_file import load_structure
+    from flexflight.model.lifting_surface import LiftingSurface
+
+    if wing.aerodynamics not in AERODYNAMICS:
+        raise FlexflightError(
+            f"--aerodynamics {wing.aerodynamics!r}: expected one of {', '.join(AERODYNAMICS)}"
+        )
+    known = name in catalog.structure_names()
+    structure = catalog.load_structure(name) if known else load_structure(Path(name))
+    if not structure.clamped:
+        raise FlexflightError(f"{structure.name}: a clamped-wing analysis needs a clamped node")
+    defaults = CLAMPED_WINGS.get(structure.name)
+    given = (wing.chord, wing.ac_offset, wing.altitude)
+    if defaults is None and None in given:
+        raise FlexflightError(
+            f"{structure.name}: give --chord, --ac-offset and --altitude for its strips"
+        )
+    chord, offset, density = defaults if defaults is not None else (0.0, 0.0, 0.0)
+    if wing.chord is not None:
+        chord = quantity("--chord", wing.chord, "length")
+    if wing.ac_offset is not None:
+        offset = quantity("--ac-offset", wing.ac_offset, "length")
+    altitude = None
+    if wing.altitude is not None:
+        altitude = quantity("--altitude", wing.altitude, "length")
+        density = float(isa(altitude).density)
+    basis = solve_modes(structure, None, wing.n_modes).basis
+    surfaces = [
+        LiftingSurface(
+            member.name,
+            tuple(member.node_names),
+            np.full(len(member.node_names), chord),
+            np.full(len(member.node_names), offset),
+        )
+        for member in structure.members
+    ]
+    v = parse_speeds(speeds)
+    data: dict[str, Any] = {
+        "structure": structure.name,
+        "aerodynamics": wing.aerodynamics,
+        "altitude": altitude,
+    }
+    if wing.aerodynamics == "theodorsen":
+        data.update(pk_analysis(basis, surfaces, density, v).to_dict())
+    else:
+        if wing.aerodynamics == "quasi-steady":
+            matrices = quasi_steady_matrices(basis, surfaces)
+            onsets = state_space_onsets(lambda s: matrices.state_matrix(s, density), v, basis)
+        else:
+            model = finite_state_wing(basis, surfaces)
+            onsets = state_space_onsets(lambda s: model.model(s, density).a, v, basis)
+        data.update(density=density, onsets=[o.to_dict() for o in onsets], speeds=v.tolist())
+    if as_json:
+        emit(data)
+        return
+    where = "" if altitude is None else f"{altitude:.1f} m, "
+    console.print(
+        f"[bold]{structure.name}[/bold] (clamped, {len(basis.names)} modes), "
+        f"{wing.aerodynamics}, {where}ρ {density:.4f} kg/m³, {v[0]:.3f} to {v[-1]:.3f} m/s, "
+        f"{v.size} points"
+    )
+    for o in data["onsets"]:
+        console.print(f"{o['type']}: {o['speed']:.3f} m/s, {o['frequency']:.3f} rad/s, {o['mode']}")
+    if not data["onsets"]:
+        console.print("no onset in the sweep")
+    for o in data.get("restabilizations", []):
+        console.print(f"restabilizes: {o['mode']} ({o['type']}) at {o['speed']:.3f} m/s")
+    for mode in data.get("unstable_at_start", []):
+        console.print(f"unstable at the first speed: {mode} (its onset lies below the sweep)")
