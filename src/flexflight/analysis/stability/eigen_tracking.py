@@ -99,6 +99,10 @@ class TrackedSweep:
         Indices of the basis states in the models' states.
     continuity_weight
         Weight ``w`` of the continuity term.
+    assigned_mac
+        Per point, the smallest MAC of a reported branch with its root at the
+        previous point [n_point] (1 at the first point): low where the tracking
+        between two points is ambiguous.
     """
 
     parameter: FloatArray
@@ -117,6 +121,7 @@ class TrackedSweep:
     scale: FloatArray = field(repr=False)
     basis_indices: tuple[int, ...] = field(repr=False)
     continuity_weight: float = 1.0
+    assigned_mac: FloatArray = field(default_factory=lambda: np.ones(0), repr=False, compare=False)
 
     @property
     def frequencies(self) -> FloatArray:
@@ -283,6 +288,7 @@ def track(
         scale=scale,
         basis_indices=tuple(int(i) for i in indices),
         continuity_weight=continuity_weight,
+        assigned_mac=np.min(min_mac[rows], axis=0, initial=1.0),
     )
 
 

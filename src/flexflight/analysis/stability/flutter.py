@@ -9,6 +9,12 @@ by sorting) and finds where a tracked branch's real part changes sign:
 * **flutter**: a complex branch (oscillatory root) crosses the imaginary axis;
 * **divergence**: a real root crosses zero.
 
+Where the tracking between two sweep points is ambiguous (a reported branch's
+root keeps a MAC below :data:`CONFIDENT_MAC` with its root at the previous
+point: coarse grids, closely spaced modes), the midpoint is linearized and
+added, up to :data:`MAX_INSERTIONS` times, so that branch labels and crossings
+do not depend on the grid; ``diagnostics["inserted_speeds"]`` counts them.
+
 Each crossing is refined by Brent's method
 (:func:`flexflight.analysis.stability.onset.refine_crossing`) on the real part
 of the tracked branch, the system re-trimmed and re-linearized
@@ -57,6 +63,11 @@ Progress = Callable[[int, int], None]
 
 #: Points linearized together when a progress callback is given.
 CHUNK = 100
+#: Tracking between two sweep points is trusted when every reported branch's root keeps a
+#: MAC of at least this with its root at the previous point; elsewhere the midpoint is added.
+CONFIDENT_MAC = 0.9
+#: Rounds of midpoint insertion (each at most halves the ambiguous intervals).
+MAX_INSERTIONS = 6
 #: Label prefixes of elastic branches.
 ELASTIC_PREFIXES = ("elastic ", "aeroelastic ")
 
@@ -68,7 +79,8 @@ class FlutterResult:
     Parameters
     ----------
     speeds
-        Sweep speeds [n_speed] [m/s].
+        Sweep speeds [n_speed] [m/s]: the speeds given, and the midpoints inserted
+        where the tracking between two of them was ambiguous (``inserted_speeds``).
     eigenvalues
         λ of each tracked branch [n_branch, n_speed] [1/s] (``NaN`` where the
         branch is the lower member of a complex pair; see
@@ -300,7 +312,20 @@ def flutter_sweep(
         trims += new_trims
         if progress is not None:
             progress(len(models), v.size)
+    given = v.size
     tracking = track(models, v, continuity_weight=continuity_weight)
+    for _ in range(MAX_INSERTIONS):
+        ambiguous = np.flatnonzero(tracking.assigned_mac[1:] < CONFIDENT_MAC)
+        if ambiguous.size == 0:
+            break
+        middle = 0.5 * (v[ambiguous] + v[ambiguous + 1])
+        new_models, new_trims = linearizer.models(list(middle))
+        order = np.argsort(np.concatenate([v, middle]), kind="stable")
+        v = np.concatenate([v, middle])[order]
+        models = [(models + new_models)[i] for i in order]
+        if trims:
+            trims = [(trims + new_trims)[i] for i in order]
+        tracking = track(models, v, continuity_weight=continuity_weight)
     crossings = _crossings(tracking, linearizer, refine_tolerance)
     diagnostics: dict[str, Any] = {
         "modes": repr(system.modes),
@@ -308,6 +333,7 @@ def flutter_sweep(
         "trim_converged": all(t.converged for t in trims),
         "trim_max_residual": max((t.max_residual for t in trims), default=0.0),
         "fixed_trim_speed": None if point is None else float(point.condition.speed),
+        "inserted_speeds": int(v.size - given),
         **tracking.diagnostics,
     }
     return FlutterResult(

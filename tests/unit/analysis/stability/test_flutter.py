@@ -187,3 +187,56 @@ def test_results_are_read_only(sweep):
         sweep.tracking.vectors[0, 0, 0] = 0.0
     with pytest.raises(TypeError):
         sweep.diagnostics["points"] = 0  # type: ignore[index]
+
+
+@pytest.fixture(scope="module")
+def very_flexible_jet():
+    return build_system(catalog.load("regional-jet-very-flexible-reference"))
+
+
+@pytest.fixture(scope="module")
+def jet_fine(very_flexible_jet):
+    return flutter_sweep(very_flexible_jet, np.linspace(200.0, 800.0, 121), 10000.0, retrim=False)
+
+
+def crossing_summary(result):
+    return [(c.type, c.mode, c.direction, c.rigid_body) for c in result.crossings]
+
+
+def test_very_flexible_jet_crossings_on_the_fine_grid(jet_fine):
+    """Regression (self-generated, fixed trim at 200 m/s, 10 km, 5 m/s grid; 601 points give
+    the same to 1e-3 m/s): eight elastic crossings, six above 500 m/s, where modes 12 to 21
+    lie within a few rad/s of each other."""
+    elastic = [(c.mode, c.direction) for c in jet_fine.crossings if not c.rigid_body]
+    assert elastic == [
+        ("elastic mode3", "destabilizing"),
+        ("elastic mode4", "destabilizing"),
+        ("elastic mode21", "destabilizing"),
+        ("elastic mode14", "destabilizing"),
+        ("elastic mode16", "destabilizing"),
+        ("elastic mode13", "destabilizing"),
+        ("elastic mode21", "stabilizing"),
+        ("elastic mode16", "stabilizing"),
+    ]
+    speeds = [c.speed for c in jet_fine.crossings if not c.rigid_body]
+    assert speeds == pytest.approx(
+        [230.182, 251.457, 501.980, 529.947, 549.232, 549.511, 569.107, 601.120], abs=2e-3
+    )
+
+
+@pytest.mark.parametrize("count", [4, 7, 13, 31])
+def test_very_flexible_jet_coarse_grids_give_the_fine_grid_crossings(
+    very_flexible_jet, jet_fine, count
+):
+    """Before midpoints were inserted where the tracking is ambiguous, 13 points relabelled
+    the 549.5 m/s onset (mode12 for mode13) and 7 points dropped mode21's onset and
+    re-stabilization (both inside one 100 m/s interval). Same crossings within 0.1 %."""
+    result = flutter_sweep(
+        very_flexible_jet, np.linspace(200.0, 800.0, count), 10000.0, retrim=False
+    )
+    assert crossing_summary(result) == crossing_summary(jet_fine)
+    for coarse, fine in zip(result.crossings, jet_fine.crossings, strict=True):
+        assert coarse.speed == pytest.approx(fine.speed, rel=1e-3)
+        assert coarse.frequency == pytest.approx(fine.frequency, rel=1e-3)
+    assert result.diagnostics["inserted_speeds"] > 0
+    assert np.all(result.tracking.assigned_mac >= 0.9)
