@@ -11,6 +11,7 @@ print the same ``{"onsets": [...]}`` JSON.
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
@@ -244,7 +245,11 @@ def _clamped_wing(name: str, speeds: str, wing: _Wing, as_json: bool) -> None:
     import numpy as np
 
     from flexflight import catalog
-    from flexflight.analysis.stability.clamped_wing import pk_analysis, state_space_onsets
+    from flexflight.analysis.stability.clamped_wing import (
+        UnstableAtStartWarning,
+        pk_analysis,
+        state_space_onsets,
+    )
     from flexflight.compose.fem import solve_modes
     from flexflight.compose.unsteady import finite_state_wing, quasi_steady_matrices
     from flexflight.core.atmosphere import isa
@@ -293,13 +298,22 @@ def _clamped_wing(name: str, speeds: str, wing: _Wing, as_json: bool) -> None:
     if wing.aerodynamics == "theodorsen":
         data.update(pk_analysis(basis, surfaces, density, v).to_dict())
     else:
-        if wing.aerodynamics == "quasi-steady":
-            matrices = quasi_steady_matrices(basis, surfaces)
-            onsets = state_space_onsets(lambda s: matrices.state_matrix(s, density), v, basis)
-        else:
-            model = finite_state_wing(basis, surfaces)
-            onsets = state_space_onsets(lambda s: model.model(s, density).a, v, basis)
-        data.update(density=density, onsets=[o.to_dict() for o in onsets], speeds=v.tolist())
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", UnstableAtStartWarning)
+            if wing.aerodynamics == "quasi-steady":
+                matrices = quasi_steady_matrices(basis, surfaces)
+                onsets = state_space_onsets(lambda s: matrices.state_matrix(s, density), v, basis)
+            else:
+                model = finite_state_wing(basis, surfaces)
+                onsets = state_space_onsets(lambda s: model.model(s, density).a, v, basis)
+        data.update(
+            density=density,
+            onsets=[o.to_dict() for o in onsets],
+            unstable_at_start=[
+                w.message.kind for w in caught if isinstance(w.message, UnstableAtStartWarning)
+            ],
+            speeds=v.tolist(),
+        )
     if as_json:
         emit(data)
         return

@@ -82,3 +82,9 @@ def test_aircraft_reject_clamped_wing_options() -> None:
         app, ["flutter", "mAEWing1", "--speeds", "15:40:3", "--aerodynamics", "theodorsen"]
     )
     assert result.exit_code != 0 and "clamped wings" in str(result.exception)
+
+
+def test_finite_state_sweep_above_flutter_says_the_first_point_is_unstable() -> None:
+    data = flutter("goland-wing", "--speeds", "140:280:8", "--aerodynamics", "finite-state")
+    assert data["unstable_at_start"] == ["flutter"]
+    assert [o["type"] for o in data["onsets"]] == ["divergence"]

@@ -84,6 +84,15 @@ class PKConvergenceWarning(UserWarning):
     """A p-k branch point did not converge, or two branches met the same root."""
 
 
+class UnstableAtStartWarning(UserWarning):
+    """The first speed of a state-space onset search is already unstable (the onset
+    lies below the sweep); ``kind`` is ``"flutter"`` or ``"divergence"``."""
+
+    def __init__(self, message: str, kind: OnsetType) -> None:
+        super().__init__(message)
+        self.kind: OnsetType = kind
+
+
 @dataclass(frozen=True)
 class PKResult:
     """p-k solution per speed and branch.
@@ -457,6 +466,11 @@ def state_space_onsets(
     -------
     tuple of Onset
         At most one flutter and one divergence onset, by speed.
+
+    Warns
+    -----
+    UnstableAtStartWarning
+        When the first speed is already unstable (that kind is then not searched).
     """
     speeds = np.asarray(speeds, dtype=float)
 
@@ -481,7 +495,17 @@ def state_space_onsets(
     for kind, growth in scans:
         values = np.array([growth(float(v)) for v in speeds])
         unstable = np.flatnonzero(values > 0.0)
-        if values[0] >= 0.0 or unstable.size == 0:
+        if values[0] >= 0.0:
+            warnings.warn(
+                UnstableAtStartWarning(
+                    f"state_space_onsets: already unstable ({kind}) at the first speed "
+                    f"{speeds[0]:g} m/s; its onset lies below the sweep",
+                    kind,
+                ),
+                stacklevel=2,
+            )
+            continue
+        if unstable.size == 0:
             continue
         i = int(unstable[0]) - 1
         refined = refine_crossing(

@@ -130,3 +130,19 @@ def test_bending_only_basis_has_no_divergence() -> None:
     assert quasi_steady_matrices(basis, [wing]).divergence_dynamic_pressure() == np.inf
     twisting = quasi_steady_matrices(full, [wing]).divergence_dynamic_pressure()
     assert np.isfinite(twisting) and twisting > 0.0
+
+
+def test_a_state_space_search_that_starts_unstable_says_so() -> None:
+    basis, wing = section()
+    model = finite_state_wing(basis, [wing], quadrature=Quadrature(1))
+    full = clamped_wing.state_space_onsets(
+        lambda v: model.model(v, RHO).a, np.linspace(20.0, 200.0, 37), basis
+    )
+    flutter = next(o for o in full if o.type == "flutter")
+    late = np.linspace(flutter.speed + 1.0, 200.0, 10)
+    with pytest.warns(clamped_wing.UnstableAtStartWarning, match="first speed") as caught:
+        onsets = clamped_wing.state_space_onsets(lambda v: model.model(v, RHO).a, late, basis)
+    assert [w.message.kind for w in caught] == ["flutter"]  # type: ignore[attr-defined]
+    assert all(o.type != "flutter" for o in onsets)
+    pk = clamped_wing.pk_analysis(basis, [wing], RHO, late, quadrature=Quadrature(1))
+    assert pk.unstable_at_start and pk.flutter is None
