@@ -34,7 +34,8 @@ class Onset:
     frequency
         |Im λ| at the crossing [rad/s] (0 for divergence).
     mode
-        Label of the branch (aircraft sweep, p-k), or the mode with the largest
+        Label of the branch (aircraft sweep, p-k flutter), the mode that gives the
+        crossing root the most twist (p-k divergence), or the mode with the largest
         strain energy in the crossing root (state-space onsets of a clamped wing).
     direction
         ``"destabilizing"`` (stable below, unstable above) or ``"stabilizing"``.
