@@ -13,6 +13,7 @@ import xarray as xr
 from typer.testing import CliRunner
 
 from flexflight.cli.main import app
+from flexflight.simulate.simulate import StepSizeWarning
 from report_reading import assert_drawn
 
 runner = CliRunner()
@@ -234,7 +235,8 @@ def test_simulate_prints_a_labelled_summary():
 
 def test_a_diverging_run_stops_with_time_and_state_and_keeps_what_was_computed(tmp_path):
     out = tmp_path / "run.nc"
-    result = run("simulate", "mAEWing1", "--step", "0.02", "--duration", "30", "--out", str(out))
+    with pytest.warns(StepSizeWarning, match="stability limit"):
+        result = run("simulate", "mAEWing1", "--step", "0.02", "--duration", "30", "--out", str(out))
     assert result.exit_code != 0
     message = str(result.exception)
     assert " t = " in message and "state (u, v, w" in message and f"is in {out}" in message
