@@ -34,6 +34,10 @@ _OPERATORS: Mapping[type[ast.operator], Callable[[Any, Any], Any]] = {
 
 Evaluator = Callable[[Mapping[str, Any]], Any]
 
+MAX_LENGTH = 2000
+"""Longest expression accepted [characters]: matrix entries are short formulas, and Python's
+parser recurses (and can exhaust the stack or the memory) on very long ones."""
+
 
 class ExpressionError(ValueError):
     """An expression uses syntax or names that are not allowed; the message says which."""
@@ -64,20 +68,39 @@ def compile_expression(text: str, known: set[str]) -> Evaluator:
     ExpressionError
         Syntax outside the allowed subset, or a name not in ``known``.
     """
-    evaluator = _build(_parse(text).body, text)
+    built = _build(_parse(text).body, text)
     unknown = sorted(expression_names(text) - known)
     if unknown:
         raise ExpressionError(
             f"expression {text!r} uses undeclared names {unknown}; declared: {sorted(known)}"
         )
+
+    def evaluator(values: Mapping[str, Any]) -> Any:
+        with np.errstate(all="ignore"):  # judged below, with the expression named
+            value = built(values)
+        if not np.all(np.isfinite(value)):
+            raise ExpressionError(
+                f"expression {text!r} is not finite ({np.ravel(value)[:3]}) for these parameter "
+                "values: check divisions, powers and exp() arguments"
+            )
+        return value
+
+    if not expression_names(text):  # a constant: judge it now, not at the first fit
+        evaluator({})
     return evaluator
 
 
 def _parse(text: str) -> ast.Expression:
+    if len(text) > MAX_LENGTH:
+        raise ExpressionError(
+            f"expression {text[:40]!r}... has {len(text)} characters; at most {MAX_LENGTH}"
+        )
     try:
         return ast.parse(text.strip(), mode="eval")
     except SyntaxError as error:
         raise ExpressionError(f"expression {text!r} is not valid arithmetic: {error.msg}") from None
+    except (RecursionError, MemoryError):
+        raise ExpressionError(f"expression {text[:40]!r}... nests too deeply to parse") from None
 
 
 def _build(node: ast.AST, text: str) -> Evaluator:
@@ -86,6 +109,10 @@ def _build(node: ast.AST, text: str) -> Evaluator:
         return lambda _: value
     if isinstance(node, ast.Name):
         name = node.id
+        if name in FUNCTIONS:
+            raise ExpressionError(
+                f"expression {text!r}: {name} is a function; call it, e.g. {name}(x)"
+            )
         return lambda values: values[name]
     if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
         operand = _build(node.operand, text)
