@@ -99,6 +99,13 @@ class _Builder(FileBuilder):
                 sign=self.scalar(block.sign, DIMENSIONLESS, (*path, "sign")),
             )
 
+    def non_negative(self, value: object, path: FieldPath) -> float:
+        """A plain number ≥ 0 (a drag coefficient)."""
+        number = self.scalar(value, DIMENSIONLESS, path)
+        if number < 0.0:
+            raise self.error(path, "a value >= 0 (a drag coefficient)")
+        return number
+
     def build(self, structure: Structure) -> Composition:
         """The whole composition on ``structure``."""
         doc = self.doc
@@ -123,8 +130,8 @@ class _Builder(FileBuilder):
                 n_modes=modes.count,
                 cutoff=self.scalar(modes.cutoff, FREQUENCY, ("modes", "cutoff")),
                 damping=self.scalar(modes.damping, DIMENSIONLESS, ("modes", "damping")),
-                drag_zero=self.scalar(drag.zero, DIMENSIONLESS, ("drag", "zero")),
-                drag_factor=self.scalar(drag.factor, DIMENSIONLESS, ("drag", "factor")),
+                drag_zero=self.non_negative(drag.zero, ("drag", "zero")),
+                drag_factor=self.non_negative(drag.factor, ("drag", "factor")),
             )
 
 

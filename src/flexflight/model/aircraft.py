@@ -32,7 +32,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from flexflight.core.arrays import finite_array
+from flexflight.core.arrays import finite_array, read_only
 from flexflight.errors import ModelError
 
 FloatArray = NDArray[np.float64]
@@ -144,11 +144,15 @@ class MassCase:
             raise ModelError(f"{where}.inertia: expected a 3x3 tensor, got {inertia.shape}")
         if not np.allclose(inertia, inertia.T, rtol=1e-12, atol=0.0):
             raise ModelError(f"{where}.inertia: tensor is not symmetric")
-        if np.min(np.linalg.eigvalsh(inertia)) <= 0.0:
+        principal = np.linalg.eigvalsh(inertia)
+        if np.min(principal) <= 0.0:
             raise ModelError(f"{where}.inertia: tensor is not positive definite")
-        inertia = inertia.copy()
-        inertia.setflags(write=False)
-        object.__setattr__(self, "inertia", inertia)
+        if principal[2] > principal[0] + principal[1] + 1e-9 * principal[2]:
+            raise ModelError(
+                f"{where}.inertia: principal moments {principal.round(6).tolist()} kg m^2 break "
+                "the triangle inequality I3 <= I1 + I2 that every mass distribution meets"
+            )
+        object.__setattr__(self, "inertia", read_only(inertia))
 
 
 @dataclass(frozen=True)

@@ -627,3 +627,9 @@ def test_non_utf8_file(tmp_path: Path) -> None:
 
 def test_empty_document() -> None:
     assert "a mapping" in str(schema_error(""))
+
+
+def test_inertia_breaking_the_triangle_inequality() -> None:
+    # Izz = ∫(x² + y²) dm <= Ixx + Iyy = ∫(y² + z² + x² + z²) dm for every mass distribution
+    error = schema_error(replace("Izz: 280,", "Izz: 400,"))
+    assert_reported(error, "mass_cases.heavy.inertia", line_of("Ixx: 100"), "triangle inequality")

@@ -86,3 +86,9 @@ def test_errors_of_the_structure_file_name_it(tmp_path: Path) -> None:
     with pytest.raises(SchemaError) as caught:
         load_composition(path)
     assert (caught.value.file, caught.value.field) == (str(structure), "members[0].nodes.elements")
+
+
+def test_a_negative_drag_coefficient_is_refused(tmp_path: Path) -> None:
+    path = write(tmp_path, COMPOSITION.replace("drag: {zero: 0.03}", "drag: {zero: 0.03, factor: -0.1}"))
+    with pytest.raises(SchemaError, match=r"drag\.factor.*a value >= 0"):
+        load_composition(path)

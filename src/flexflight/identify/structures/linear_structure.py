@@ -293,6 +293,11 @@ class LinearStructure:
         delays = np.zeros((batch, m))
         for name, entry in self.delays.items():
             delays[:, index["input"][name]] = _evaluate(entry, named)
+            if np.any(delays[:, index["input"][name]] < 0.0):
+                raise IdentificationError(
+                    f"delay of input {name!r} is {np.min(delays[:, index['input'][name]]):.6g} s; "
+                    "a delay must be >= 0 (an input cannot act before it is applied)"
+                )
         return StateSpaceMatrices(
             M=np.eye(n)[None] + fill(self.M, (n, n), ("state", "state")),
             F=fill(self.F, (n, n), ("state", "state")),

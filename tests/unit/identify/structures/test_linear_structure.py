@@ -112,3 +112,13 @@ def test_structure_model_protocol() -> None:
     y = model.simulate(theta, np.zeros((2, 2)), record)
     assert y.shape == (2, times.size, 2)
     assert model.parameter_names == ("omega", "zeta", "b")
+
+
+def test_a_negative_delay_is_refused():
+    structure = LinearStructure(
+        states=("x",), inputs=("u",), outputs=("x",),
+        parameters=(Parameter("a", -1.0), Parameter("tau", -0.1)),
+        F={("x", "x"): "a"}, G={("x", "u"): 1.0}, H0={("x", "x"): 1.0}, delays={"u": "tau"},
+    )  # fmt: skip
+    with pytest.raises(IdentificationError, match=r"delay of input 'u' is -0\.1 s"):
+        structure.matrices(None)
