@@ -154,6 +154,18 @@ def output_file(option: str, path: Path, suffixes: tuple[str, ...]) -> Path:
     return path
 
 
+def html_report_path(path: Path | None) -> Path | None:
+    """Typer callback of the ``--out`` HTML options: the path checked at parse time, before
+    any computation (:func:`output_file`)."""
+    return None if path is None else output_file("--out", path, (".html", ".htm"))
+
+
+HtmlOut = Annotated[
+    Path, typer.Option("--out", help="HTML file to write", callback=html_report_path)
+]
+"""An ``--out`` HTML report option, checked before the command computes."""
+
+
 def quantity(option: str, text: str, dimension: str) -> float:
     """``text`` in SI; a bad unit is reported against the option that carried it."""
     from flexflight.io.units import UnitsError, parse_quantity

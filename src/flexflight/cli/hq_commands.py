@@ -15,6 +15,7 @@ import typer
 from flexflight.cli.common import (
     AircraftArg,
     Altitude,
+    HtmlOut,
     Json,
     MassCase,
     Speed,
@@ -38,7 +39,7 @@ Variants = Annotated[
         "--modes", help="model variants, comma separated: rigid, quasi-static, flexible, extended"
     ),
 ]
-Out = Annotated[Path, typer.Option(help="HTML file to write")]
+Out = HtmlOut
 AircraftClass = Annotated[
     str | None,
     typer.Option(

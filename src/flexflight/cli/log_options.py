@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
+from flexflight.cli.common import html_report_path
 from flexflight.errors import FlexflightError
 
 if TYPE_CHECKING:
@@ -24,7 +25,10 @@ ManeuverOption = Annotated[
     list[str] | None,
     typer.Option("--maneuver", help="segment NAME=START:END [s]; repeat for several"),
 ]
-Out = Annotated[Path | None, typer.Option(help="HTML report to write (figures embedded)")]
+Out = Annotated[
+    Path | None,
+    typer.Option(help="HTML report to write (figures embedded)", callback=html_report_path),
+]
 PlotStem = Annotated[
     Path | None,
     typer.Option("--plot", help="also write every figure as STEM_<name>.png and .svg"),

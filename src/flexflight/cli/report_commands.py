@@ -3,13 +3,11 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
-
-import typer
 
 from flexflight.cli.common import (
     AircraftArg,
     Altitude,
+    HtmlOut,
     MassCase,
     Speed,
     aircraft_from,
@@ -17,7 +15,6 @@ from flexflight.cli.common import (
     console,
     error_console,
     level_condition,
-    output_file,
 )
 
 
@@ -27,14 +24,13 @@ def report(
     mass_case: MassCase = None,
     speed: Speed = None,
     altitude: Altitude = None,
-    out: Annotated[Path, typer.Option(help="HTML file to write")] = Path("report.html"),
+    out: HtmlOut = Path("report.html"),
 ) -> None:
     """Write an HTML report: trim, modes, eigenvectors, frequency and time responses."""
     from flexflight.assembly.system import build_system
     from flexflight.report.html import write_report
     from flexflight.workflows.aircraft_report import aircraft_report
 
-    output_file("--out", out, (".html", ".htm"))
     ac = aircraft_from(aircraft)
     condition = level_condition(build_system(ac, mass_case), speed, altitude)
     sections = aircraft_report(

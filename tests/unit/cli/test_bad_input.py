@@ -59,3 +59,23 @@ def test_bad_input_is_one_error_line_and_exit_2(tmp_path, case):
     assert done.returncode == 2, done.stderr
     assert len(lines) == 1 and lines[0].startswith("error: "), done.stderr
     assert expected in lines[0]
+
+
+@pytest.mark.parametrize(
+    "arguments",
+    [
+        ["hq", "boeing-747", "--out", "x.txt"],
+        ["ride", "boeing-747", "--out", "blocker/ride.html"],
+        ["report", "waszak-schmidt", "--out", "report.pdf"],
+        ["ident", "constant.csv", "--input", "elevator", "--output", "q", "--out", "x.txt"],
+    ],
+)
+def test_a_bad_report_path_is_refused_before_computing(tmp_path, arguments):
+    _files(tmp_path)
+    (tmp_path / "blocker").write_text("a file where a folder is expected")
+    before = sorted(p.name for p in tmp_path.iterdir())
+    done = subprocess.run(
+        [sys.executable, "-c", MAIN, *arguments], cwd=tmp_path, capture_output=True, text=True
+    )
+    assert done.returncode == 2 and done.stderr.startswith("error: --out "), done.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == before
