@@ -36,6 +36,7 @@ root.
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from types import MappingProxyType
@@ -51,7 +52,7 @@ from flexflight.analysis.stability.onset import OnsetType as OnsetType
 from flexflight.analysis.stability.onset import refine_crossing
 from flexflight.assembly.system import OperatingPoint, System, build_system
 from flexflight.core.arrays import read_only
-from flexflight.errors import ModelError
+from flexflight.errors import ModelError, TrimError
 from flexflight.io.json_values import json_value
 from flexflight.linearize import LinearModel, linearize_many
 from flexflight.model.aircraft import Aircraft
@@ -221,7 +222,8 @@ class _Linearizer:
 
     def models(self, speeds: Sequence[float]) -> tuple[list[LinearModel], list[TrimPoint]]:
         if self.point is None:
-            trims = trim_many(self.system, [TrimCondition.level(v, self.altitude) for v in speeds])
+            conditions = [TrimCondition.level(v, self.altitude) for v in speeds]
+            trims = trim_many(self.system, conditions, raise_on_failure=False)
             return linearize_many(self.system, trims, outputs=False), trims
         base = self.point.point
         points = []
@@ -231,6 +233,40 @@ class _Linearizer:
             state[12] = -self.altitude
             points.append(OperatingPoint(state, base.input.copy(), base.time))
         return linearize_many(self.system, points, outputs=False), []
+
+
+class UntrimmedSpeedsWarning(UserWarning):
+    """Some speeds of a re-trimmed sweep could not be trimmed; the sweep went on without them."""
+
+
+def _trimmed_only(
+    speeds: FloatArray, models: list[LinearModel], trims: list[TrimPoint]
+) -> tuple[FloatArray, list[LinearModel], list[TrimPoint], list[float]]:
+    """The points whose trim converged (all of them for a fixed-trim sweep), and the speeds
+    [m/s] dropped, with a warning that names them and why the first one failed."""
+    if not trims:
+        return speeds, models, trims, []
+    keep = np.array([t.converged for t in trims])
+    dropped = [float(s) for s in speeds[~keep]]
+    if dropped:
+        first = trims[int(np.flatnonzero(~keep)[0])]
+        worst = max(first.residuals, key=lambda name: abs(first.residuals[name]))
+        why = f"{worst} residual {first.residuals[worst]:.3g}" + (
+            f", limits hit: {', '.join(first.limits_hit)}" if first.limits_hit else ""
+        )
+        if keep.sum() < 2:
+            raise TrimError(
+                f"flutter sweep: only {int(keep.sum())} of {keep.size} speeds trim; first "
+                f"failure at {dropped[0]:.6g} m/s: {why}"
+            )
+        warnings.warn(
+            f"flutter sweep: {len(dropped)} speed(s) do not trim and are left out: "
+            f"{[round(s, 4) for s in dropped]} m/s (at {dropped[0]:.6g} m/s: {why})",
+            UntrimmedSpeedsWarning,
+            stacklevel=3,
+        )
+    kept = [i for i in range(keep.size) if keep[i]]
+    return speeds[keep], [models[i] for i in kept], [trims[i] for i in kept], dropped
 
 
 def flutter_sweep(
@@ -312,6 +348,7 @@ def flutter_sweep(
         trims += new_trims
         if progress is not None:
             progress(len(models), v.size)
+    v, models, trims, untrimmed = _trimmed_only(v, models, trims)
     given = v.size
     tracking = track(models, v, continuity_weight=continuity_weight)
     for _ in range(MAX_INSERTIONS):
@@ -319,7 +356,9 @@ def flutter_sweep(
         if ambiguous.size == 0:
             break
         middle = 0.5 * (v[ambiguous] + v[ambiguous + 1])
-        new_models, new_trims = linearizer.models(list(middle))
+        new = linearizer.models(list(middle))
+        middle, new_models, new_trims, failed = _trimmed_only(middle, *new)
+        untrimmed += failed
         order = np.argsort(np.concatenate([v, middle]), kind="stable")
         v = np.concatenate([v, middle])[order]
         models = [(models + new_models)[i] for i in order]
@@ -334,6 +373,7 @@ def flutter_sweep(
         "trim_max_residual": max((t.max_residual for t in trims), default=0.0),
         "fixed_trim_speed": None if point is None else float(point.condition.speed),
         "inserted_speeds": int(v.size - given),
+        "untrimmed_speeds": sorted(untrimmed),
         **tracking.diagnostics,
     }
     return FlutterResult(

@@ -22,7 +22,12 @@ import pytest
 from typer.testing import CliRunner
 
 from flexflight import catalog
-from flexflight.analysis.stability.flutter import flutter_boundary, flutter_sweep, mass_case_sweep
+from flexflight.analysis.stability.flutter import (
+    UntrimmedSpeedsWarning,
+    flutter_boundary,
+    flutter_sweep,
+    mass_case_sweep,
+)
 from flexflight.assembly.system import build_system
 from flexflight.cli.main import app
 from flexflight.errors import ModelError
@@ -240,3 +245,13 @@ def test_very_flexible_jet_coarse_grids_give_the_fine_grid_crossings(
         assert coarse.frequency == pytest.approx(fine.frequency, rel=1e-3)
     assert result.diagnostics["inserted_speeds"] > 0
     assert np.all(result.tracking.assigned_mac >= 0.9)
+
+
+def test_speeds_that_do_not_trim_are_left_out_with_a_warning(system):
+    # Geri's level trim runs out of outboard_asym above ~40.4 m/s at 305 m (its data couple
+    # the symmetric and antisymmetric blocks): the sweep goes on without those speeds
+    with pytest.warns(UntrimmedSpeedsWarning, match=r"5 speed\(s\) do not trim.*outboard_asym"):
+        result = flutter_sweep(system, np.linspace(15.0, 45.0, 31), 305.0)
+    assert result.diagnostics["untrimmed_speeds"] == [41.0, 42.0, 43.0, 44.0, 45.0]
+    assert result.speeds[-1] == 40.0
+    assert result.onsets[0].speed == pytest.approx(31.002, abs=2e-3)  # BFF, as on 15:40:251
