@@ -232,7 +232,7 @@ def _compiled() -> types.SimpleNamespace:
 def _atmosphere(altitude: float) -> tuple[float, float, bool]:
     """ISA density [kg/m³] and speed of sound [m/s] at a geopotential altitude [m].
 
-    The third value is False (and the others NaN) outside [-610, 32000] m.
+    The third value is False (and the others NaN) outside [MIN_ALTITUDE, MAX_ALTITUDE].
     """
     if not (altitude >= MIN_ALTITUDE and altitude <= MAX_ALTITUDE):
         return math.nan, math.nan, False

@@ -1,9 +1,10 @@
-"""International Standard Atmosphere (U.S. Standard Atmosphere, 1976) to 32 km.
+"""International Standard Atmosphere (U.S. Standard Atmosphere, 1976) to 84.852 km.
 
-Three layers of the 1976 model are implemented, in geopotential altitude H:
-troposphere (0-11 km, lapse rate -6.5 K/km), tropopause (11-20 km,
-isothermal) and lower stratosphere (20-32 km, +1.0 K/km). The troposphere
-formula is extended down to -610 m (about -2000 ft), as commonly done.
+The seven layers of the 1976 model below 86 km geometric altitude, in geopotential altitude
+H (Table 4 of the standard): 0-11 km (lapse rate -6.5 K/km), 11-20 km (isothermal), 20-32 km
+(+1.0 K/km), 32-47 km (+2.8 K/km), 47-51 km (isothermal), 51-71 km (-2.8 K/km) and
+71-84.852 km (-2.0 K/km). The troposphere formula is extended down to -610 m (about -2000 ft),
+as commonly done.
 
 Every function accepts scalars or arrays of any shape (a leading batch axis)
 and is complex-step safe: the layer is chosen from the real part of the
@@ -39,15 +40,15 @@ EARTH_RADIUS = 6356766.0
 """Effective earth radius r0 of the geopotential conversion [m]."""
 MIN_ALTITUDE = -610.0
 """Lowest supported geopotential altitude [m]."""
-MAX_ALTITUDE = 32000.0
+MAX_ALTITUDE = 84852.0
 """Highest supported geopotential altitude [m]."""
 
 _SUTHERLAND_BETA = 1.458e-6  # [kg/(m s K^0.5)]
 _SUTHERLAND_S = 110.4  # [K]
 
-BASE_ALTITUDE = (0.0, 11000.0, 20000.0)
+BASE_ALTITUDE = (0.0, 11000.0, 20000.0, 32000.0, 47000.0, 51000.0, 71000.0)
 """Base geopotential altitude of each layer [m]."""
-LAPSE_RATE = (-0.0065, 0.0, 0.001)
+LAPSE_RATE = (-0.0065, 0.0, 0.001, 0.0028, 0.0, -0.0028, -0.002)
 """Temperature lapse rate of each layer [K/m]."""
 
 
@@ -122,7 +123,7 @@ def isa(altitude: ArrayLike) -> Atmosphere:
     Raises
     ------
     ValueError
-        If any altitude (real part) lies outside [-610, 32000] m or is NaN.
+        If any altitude (real part) lies outside [-610, 84852] m or is NaN.
     """
     h = np.asarray(altitude)
     dtype = np.result_type(h, float)

@@ -246,18 +246,18 @@ def test_altitude_outside_the_atmosphere_raises() -> None:
     p = compiled.compiled_parameters(system.params)
     x, u = _random_states(system, 4, seed=0)
     x, u = x[:2], u[:2]
-    x[1, 12] = -40000.0
-    with pytest.raises(FlightEnvelopeError, match="element 1: altitude 40000 m is outside"):
+    x[1, 12] = -90000.0
+    with pytest.raises(FlightEnvelopeError, match="element 1: altitude 90000 m is outside"):
         compiled.derivative_compiled(p, x, u)
     x[:, 6:10] = (1.0, 0.0, 0.0, 0.0)
-    x[:, 12] = (-1000.0, -31990.0)
+    x[:, 12] = (-1000.0, -84842.0)
     x[:, 2] = -50.0  # climbing at 50 m/s
     times = np.arange(0.0, 1.0, 0.01)
     commands = np.broadcast_to(u, (times.size, *u.shape))
-    with pytest.raises(FlightEnvelopeError, match=r"run 1 at t = 0\.2.* s: altitude 320") as info:
+    with pytest.raises(FlightEnvelopeError, match=r"run 1 at t = 0\.2.* s: altitude 8485") as info:
         compiled.rk4_compiled(p, times, x, commands)
     assert isinstance(info.value, FlexflightError) and "\n" not in str(info.value)
-    with pytest.raises(FlightEnvelopeError, match=r"element 1 at t = 0\.2.* s: altitude 320"):
+    with pytest.raises(FlightEnvelopeError, match=r"element 1 at t = 0\.2.* s: altitude 8485"):
         rk4(system.rhs, times, x, commands)  # the numpy path stops at the same stage
 
 

@@ -41,7 +41,7 @@ CASES = {
     "missing csv() file": (["simulate", "waszak-schmidt", "--duration", "1",
                             "--input", "elevator=csv(path=nope.csv,column=x)"], "nope.csv"),
     "a folder as aircraft": (["info", "."], "a file (not a folder)"),
-    "altitude outside the ISA": (["trim", "waszak-schmidt", "--altitude", "40000m"],
+    "altitude outside the ISA": (["trim", "waszak-schmidt", "--altitude", "90km"],
                                  "outside the standard atmosphere"),
     "missing input key": (["simulate", "waszak-schmidt", "--input", "elevator=step()"],
                           "step needs ['amplitude'"),

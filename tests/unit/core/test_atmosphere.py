@@ -84,7 +84,16 @@ def test_complex_step_derivative_matches_analytic() -> None:
     np.testing.assert_allclose(state.density.real, isa(h).density, rtol=1e-15)
 
 
-@pytest.mark.parametrize("bad", [-611.0, 32000.5, np.nan])
+def test_upper_layers_to_the_top_of_the_1976_model() -> None:
+    # U.S. Standard Atmosphere, 1976, Table 4: bases at H = 47, 51, 71 km: 270.65 K, 110.9063 Pa;
+    # 270.65 K, 66.93887 Pa; 214.65 K, 3.956420 Pa; the top H = 84.852 km is at 186.946 K.
+    # Same tolerance as the lower bases (R = 287.05287 vs the standard's 287.0531).
+    state = isa(np.array([47000.0, 51000.0, 71000.0, 84852.0]))
+    np.testing.assert_allclose(state.temperature, [270.65, 270.65, 214.65, 186.946], rtol=1e-6)
+    np.testing.assert_allclose(state.pressure[:3], [110.9063, 66.93887, 3.956420], rtol=1e-5)
+
+
+@pytest.mark.parametrize("bad", [-611.0, 84852.5, np.nan])
 def test_out_of_range_raises_naming_value(bad: float) -> None:
     with pytest.raises(ValueError, match=str(bad)):
         isa(np.array([0.0, bad]))
