@@ -437,9 +437,12 @@ def compat(
             [Section("Flight-path reconstruction", (result.verdict,), (table,),
                      (compatibility_plot(result),))],
         )  # fmt: skip
+        summary["file"] = str(out)
     if as_json:
         emit(summary)
         return
     for name, value in summary["parameters"].items():
         console.print(f"{name}: {value['value']:.5g} ± {value['standard_error']:.3g}")
     console.print(result.verdict)
+    if out is not None:
+        console.print(f"wrote {out}")

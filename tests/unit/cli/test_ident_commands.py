@@ -160,4 +160,4 @@ def test_compat_recovers_a_rate_bias_from_attitudes(tmp_path):
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
     assert abs(data["parameters"]["q_bias"]["value"] - 0.01) < 1e-4
-    assert out.exists()
+    assert out.exists() and data["file"] == str(out)  # it says what it wrote
