@@ -226,10 +226,19 @@ def _equalization(plant_slope: float, omega_c: float) -> tuple[float, float]:
     return (t, 0.0) if needed > 0.0 else (0.0, t)
 
 
-def _gain_for_crossover(shape: complex, plant: complex, omega_c: float) -> float:
-    """Kp with |Kp shape Yc|(jωc) = 1 (the delay has unit magnitude) and the sign that puts
-    the delay-free loop phase in (−180°, 0°): Im(Kp shape Yc) < 0."""
-    loop = complex(shape * plant)
+def _gain_for_crossover(
+    numerator: FloatArray,
+    denominator: FloatArray,
+    plant: LinearModel,
+    input: str,
+    output: str,
+    omega_c: float,
+) -> float:
+    """Kp with |Kp shape Yc|(jωc) = 1 for the pilot shape ``numerator/denominator`` (the delay
+    has unit magnitude) and the sign that puts the delay-free loop phase in (−180°, 0°):
+    Im(Kp shape Yc) < 0."""
+    shape = np.polyval(numerator, 1j * omega_c) / np.polyval(denominator, 1j * omega_c)
+    loop = complex(shape) * complex(plant_response(plant, input, output, omega_c)[0])
     if abs(loop) == 0.0:
         raise ModelError(f"the plant does not respond at ωc = {omega_c:g} rad/s")
     sign = -1.0 if loop.imag > 0.0 else 1.0
@@ -277,9 +286,7 @@ def crossover_model(
     numerator, denominator = np.array([t_lead, 1.0]), np.array([t_lag, 1.0])
     if t_lead > 0.0 and t_lag == 0.0:
         denominator = np.array([REALIZATION_LAG, 1.0])
-    shape = np.polyval(numerator, 1j * omega_c) / np.polyval(denominator, 1j * omega_c)
-    at_crossover = complex(plant_response(plant, input, output, omega_c)[0])
-    gain = _gain_for_crossover(complex(shape), at_crossover, omega_c)
+    gain = _gain_for_crossover(numerator, denominator, plant, input, output, omega_c)
     return PilotModel(
         "crossover",
         np.trim_zeros(numerator * gain, "f"),
@@ -335,9 +342,7 @@ def precision_model(
     neuromuscular = np.polymul([t_n1, 1.0], [1.0 / omega_n**2, 2.0 * zeta_n / omega_n, 1.0])
     numerator = np.array([t_lead, 1.0])
     denominator = np.polymul([t_lag, 1.0], neuromuscular)
-    shape = np.polyval(numerator, 1j * omega_c) / np.polyval(denominator, 1j * omega_c)
-    at_crossover = complex(plant_response(plant, input, output, omega_c)[0])
-    gain = _gain_for_crossover(complex(shape), at_crossover, omega_c)
+    gain = _gain_for_crossover(numerator, denominator, plant, input, output, omega_c)
     return PilotModel(
         "precision",
         np.trim_zeros(numerator * gain, "f"),
@@ -400,9 +405,7 @@ def structural_model(
     # Ynm Yfs / (1 + Ypf Ynm Yfs) = N_f D_pf / (D_f D_pf + N_pf N_f)
     numerator = np.polymul(forward_num, pf_den)
     denominator = np.polyadd(np.polymul(forward_den, pf_den), np.polymul(pf_num, forward_num))
-    shape = np.polyval(numerator, 1j * omega_c) / np.polyval(denominator, 1j * omega_c)
-    at_crossover = complex(plant_response(plant, input, output, omega_c)[0])
-    gain = _gain_for_crossover(complex(shape), at_crossover, omega_c)
+    gain = _gain_for_crossover(numerator, denominator, plant, input, output, omega_c)
     return PilotModel(
         "structural",
         numerator * gain,
