@@ -133,6 +133,19 @@ class TimeDomainEstimate:
             )
         return self
 
+    def parameter_entries(self) -> dict[str, dict[str, float]]:
+        """θ̂, its Cramér–Rao bound and the bound in % by name: the ``parameters`` entry of
+        every ``to_dict()`` (estimators add their own keys)."""
+        percent = self.percentages
+        return {
+            name: {
+                "value": float(self.estimate[i]),
+                "cramer_rao": float(self.cramer_rao[i]),
+                "cramer_rao_percent": float(percent[i]),
+            }
+            for i, name in enumerate(self.parameter_names)
+        }
+
     def verdict(self) -> dict[str, Any]:
         """Convergence and identifiability, the entries every ``to_dict()`` starts with."""
         return {

@@ -203,14 +203,7 @@ class FilterErrorResult(TimeDomainEstimate):
                 }
                 for j, name in enumerate(self.process_noise_inputs)
             },
-            "parameters": {
-                name: {
-                    "value": float(self.estimate[i]),
-                    "cramer_rao": float(self.cramer_rao[i]),
-                    "cramer_rao_percent": float(self.percentages[i]),
-                }
-                for i, name in enumerate(self.parameter_names)
-            },
+            "parameters": self.parameter_entries(),
             "maneuvers": {
                 name: {
                     "initial": dict(zip(self.initial_names, x0.tolist(), strict=True)),

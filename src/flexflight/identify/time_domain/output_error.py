@@ -134,13 +134,8 @@ class OutputErrorResult(TimeDomainEstimate):
                 zip(self.fitted_outputs, np.diag(self.residual_covariance).tolist(), strict=True)
             ),
             "parameters": {
-                name: {
-                    "value": float(self.estimate[i]),
-                    "cramer_rao": float(self.cramer_rao[i]),
-                    "cramer_rao_percent": float(self.percentages[i]),
-                    "cramer_rao_corrected": float(self.cramer_rao_corrected[i]),
-                }
-                for i, name in enumerate(self.parameter_names)
+                name: {**entry, "cramer_rao_corrected": float(self.cramer_rao_corrected[i])}
+                for i, (name, entry) in enumerate(self.parameter_entries().items())
             },
             "maneuvers": {
                 name: {
