@@ -8,6 +8,7 @@ trimmable range; :mod:`flexflight.report.aircraft_report` renders each result.
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable
 
 import numpy as np
@@ -20,7 +21,7 @@ from flexflight.analysis.response.reduction import (
     step_response,
     truncate,
 )
-from flexflight.analysis.stability.flutter import flutter_sweep
+from flexflight.analysis.stability.flutter import UntrimmedSpeedsWarning, flutter_sweep
 from flexflight.analysis.stability.modes import ModalResult, modes
 from flexflight.assembly.options import ModeSelection
 from flexflight.assembly.system import System, build_system
@@ -30,7 +31,7 @@ from flexflight.report import aircraft_report as render
 from flexflight.report.html import Section
 from flexflight.simulate import TimeHistory, simulate
 from flexflight.simulate.inputs import doublet
-from flexflight.trim import TrimCondition, TrimPoint, default_controls, trim, trim_many
+from flexflight.trim import TrimCondition, TrimPoint, default_controls, trim
 
 Progress = Callable[[str], None]
 VARIANTS = {
@@ -138,23 +139,15 @@ def _flutter(system: System, condition: TrimCondition, speed_range: tuple[float,
     speeds = np.linspace(
         speed_range[0] * condition.speed, speed_range[1] * condition.speed, FLUTTER_POINTS
     )
-    trims = trim_many(
-        system, [TrimCondition.level(v, condition.altitude) for v in speeds], raise_on_failure=False
-    )
-    ok = np.array([tp.converged for tp in trims])
-    # the contiguous trimmable block around the report's own speed
-    centre = int(np.argmin(np.abs(speeds - condition.speed)))
-    low, high = centre, centre
-    while low > 0 and ok[low - 1]:
-        low -= 1
-    while high < speeds.size - 1 and ok[high + 1]:
-        high += 1
+    with warnings.catch_warnings():  # the section's note says which speeds were left out
+        warnings.simplefilter("ignore", UntrimmedSpeedsWarning)
+        result = flutter_sweep(system, speeds, condition.altitude)
+    untrimmed = result.diagnostics["untrimmed_speeds"]
     note = ""
-    if not ok.all():
+    if untrimmed:
         note = (
-            f" Level trim fails outside {speeds[low]:.4g}-{speeds[high]:.4g} m/s "
-            "(control or throttle limits), so the sweep covers that range."
+            f" Level trim fails at {len(untrimmed)} of {speeds.size} speeds "
+            f"({untrimmed[0]:.4g} to {untrimmed[-1]:.4g} m/s: control or throttle limits); "
+            "they are left out of the sweep."
         )
-    speeds = speeds[low : high + 1]
-    result = flutter_sweep(system, speeds, condition.altitude)
-    return render.flutter_section(result, list(speeds), condition.altitude, note)
+    return render.flutter_section(result, list(result.speeds), condition.altitude, note)
