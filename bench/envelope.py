@@ -28,6 +28,7 @@ Points per second per core divide by the worker processes used. Usage::
 from __future__ import annotations
 
 import argparse
+import gc
 import os
 import sys
 import tempfile
@@ -85,6 +86,7 @@ def interleaved(
     loads = [0.0] * len(functions)
     for _ in range(repeats):
         for k, function in enumerate(functions):
+            gc.collect()  # the garbage of the previous configuration is not this one's cost
             start, cpu = time.perf_counter(), time.process_time()
             function()
             wall, cpu = time.perf_counter() - start, time.process_time() - cpu
@@ -102,13 +104,15 @@ def _warm(executor: Executor, workers: int) -> None:
         f.result()
 
 
-def _engine(study: Any, executor: Executor | None = None, chunk: int | None = None) -> None:
-    """``run_study`` into a temporary folder; every point must succeed."""
+def _engine(
+    study: Any, root: Path, executor: Executor | None = None, chunk: int | None = None
+) -> None:
+    """``run_study`` into a new folder under ``root``; every point must succeed. The folders
+    are removed after all timings (deleting a store is not the engine's work)."""
     from flexflight.envelope import run_study
 
-    with tempfile.TemporaryDirectory() as folder:
-        run = run_study(study, folder, executor=executor, chunk_size=chunk)
-        assert run.complete and run.failed == 0, run
+    run = run_study(study, tempfile.mkdtemp(dir=root), executor=executor, chunk_size=chunk)
+    assert run.complete and run.failed == 0, run
 
 
 def measure(
@@ -124,19 +128,29 @@ def measure(
     result = evaluate(whole)
     assert not any(result.errors), set(result.errors)
     c = study.chunk_size
-    timed = [
-        ("batched in-process call (baseline)", lambda: evaluate(whole), 1),
-        (f"engine in process, chunks of {c}", lambda: _engine(study), 1),
-        (f"engine in process, one chunk of {n}", lambda: _engine(study, None, n), 1),
-        (f"local pool, 1 worker, chunks of {c}", lambda: _engine(study, executors["one"]), 1),
-        (f"local pool, 2 workers, chunks of {c}", lambda: _engine(study, executors["two"]), 2),
-        (
-            f"LocalCluster, 2 workers, chunks of {c}",
-            lambda: _engine(study, executors["cluster"]),
-            2,
-        ),
-    ]
-    walls, cpus, loads = interleaved([function for _, function, _ in timed], repeats)
+    with tempfile.TemporaryDirectory() as folder:
+        root = Path(folder)
+        timed = [
+            ("batched in-process call (baseline)", lambda: evaluate(whole), 1),
+            (f"engine in process, chunks of {c}", lambda: _engine(study, root), 1),
+            (f"engine in process, one chunk of {n}", lambda: _engine(study, root, None, n), 1),
+            (
+                f"local pool, 1 worker, chunks of {c}",
+                lambda: _engine(study, root, executors["one"]),
+                1,
+            ),
+            (
+                f"local pool, 2 workers, chunks of {c}",
+                lambda: _engine(study, root, executors["two"]),
+                2,
+            ),
+            (
+                f"LocalCluster, 2 workers, chunks of {c}",
+                lambda: _engine(study, root, executors["cluster"]),
+                2,
+            ),
+        ]
+        walls, cpus, loads = interleaved([function for _, function, _ in timed], repeats)
     rows = [
         f"| {label} | {name} | {n} | {wall:.3f} | {cpu:.3f} | {n / wall:.1f} | "
         f"{n / wall / cores:.1f} | {wall / walls[0]:.3f} | {cpu / cpus[0]:.3f} | {load:.1f} |"
