@@ -67,6 +67,8 @@ LANES = 16
 _WIDTH = 1  # lanes of the kernels, a compile-time constant of each build (_compiled)
 _KERNELS: list[Callable[..., Any]] = []
 _prange = range  # numba.prange in the namespace of the compiled kernels
+_ALLOCATING = frozenset({"_derivative_batch", "_rk4_batch"})
+"""The kernels that allocate arrays (numba's runtime; see :func:`_compiled`)."""
 
 
 class CompiledParameters(NamedTuple):
@@ -89,6 +91,7 @@ class CompiledParameters(NamedTuple):
     stability_axes: bool
     moment_arm: FloatArray  # [3] [m]
     matrix: FloatArray  # [6 + n_active, n_features]
+    matrix_t: FloatArray  # [n_features, 6 + n_active]: matrix transposed (C order)
     n_controls: int
     engine_position: FloatArray  # [n_e, 3] [m]
     engine_direction: FloatArray  # [n_e, 3]
@@ -112,8 +115,8 @@ class CompiledParameters(NamedTuple):
     table_values: FloatArray
     station_position: FloatArray  # [n_s, 3] relative to the c.g. [m]
     station_shapes: FloatArray  # [n_s, n_active, 6] [m, rad]
-    station_modal: FloatArray  # [n_s * 6, n_active]: station_shapes[s, a, k] at row 6 s + k
-    station_dynamic: FloatArray  # [n_s * 3, n_dynamic]: station_shapes[s, dynamic[i], k], k < 3
+    station_modal: FloatArray  # [n_active, n_s * 6]: station_shapes[s, a, k] at column 6 s + k
+    station_dynamic: FloatArray  # [n_dynamic, n_s * 3]: station_shapes[s, dynamic[i], k], k < 3
 
 
 def compiled_parameters(p: Parameters) -> CompiledParameters:
@@ -181,6 +184,7 @@ def compiled_parameters(p: Parameters) -> CompiledParameters:
         stability_axes=bool(p.stability_axes),
         moment_arm=floats(p.moment_arm, (3,)),
         matrix=floats(p.matrix),
+        matrix_t=floats(np.transpose(p.matrix)),
         n_controls=int(p.n_controls),
         engine_position=floats(p.engine_position, (-1, 3)),
         engine_direction=floats(p.engine_direction, (-1, 3)),
@@ -204,9 +208,9 @@ def compiled_parameters(p: Parameters) -> CompiledParameters:
         table_values=np.concatenate(values) if values else np.zeros(0),
         station_position=floats(p.station_position, (-1, 3)),
         station_shapes=shapes,
-        station_modal=floats(shapes.transpose(0, 2, 1), (6 * n_stations, p.n_active)),
+        station_modal=floats(shapes.transpose(1, 0, 2), (p.n_active, 6 * n_stations)),
         station_dynamic=floats(
-            shapes[:, p.dynamic, :3].transpose(0, 2, 1), (3 * n_stations, len(p.dynamic))
+            shapes[:, p.dynamic, :3].transpose(1, 0, 2), (len(p.dynamic), 3 * n_stations)
         ),
     )
 
@@ -249,7 +253,15 @@ def _compiled(width: int = 1) -> types.SimpleNamespace:
         rebuilt.__qualname__ = function.__qualname__ + ("" if width == 1 else f"_{width}_lanes")
         parallel = function.__name__ == "_rk4_batch"
         namespace[function.__name__] = numba.njit(
-            cache=True, error_model="numpy", parallel=parallel
+            cache=True,
+            error_model="numpy",
+            parallel=parallel,
+            # without numba's runtime (no reference counts) unless the kernel allocates or,
+            # in a build of several lanes, calls dgemm (_product): a call otherwise
+            # increments and decrements, atomically, the count of every array it is passed
+            # (some 30 in CompiledParameters), which cost as much as the derivative's
+            # arithmetic; numba's own allocation-free helpers are compiled so too
+            _nrt=function.__name__ in _ALLOCATING or (width > 1 and function is _product),
         )(rebuilt)
     kernels = {f.__name__: namespace[f.__name__] for f in _KERNELS}
     # one block needs no thread pool: waking its threads costs milliseconds on a loaded machine
@@ -437,7 +449,7 @@ def _workspace_sizes(p: CompiledParameters) -> tuple[int, int, int]:
     """Rows of the lane workspace and lengths of the float and int scratch of one lane."""
     n_rows, n_features = p.matrix.shape
     n_qs = p.quasi_static.size
-    n_stations = p.station_modal.shape[0] // 6
+    n_stations = p.station_position.shape[0]
     n_work = _W_SIZED + n_features + 3 * n_rows + 3 * n_qs + 15 * n_stations
     return n_work, n_qs * n_qs + n_rows + n_qs + 3, n_qs + p.table_variable.shape[1]
 
@@ -463,20 +475,28 @@ def _lane_blocks(p: CompiledParameters) -> tuple[int, int, int, int, int, int, i
 
 
 @_kernel
-def _product(a: FloatArray, b: FloatArray, c: FloatArray) -> None:
-    """``c = a @ b`` for ``a`` [m, n], ``b`` [n, lanes]; sums in a register for one lane,
-    dgemm for more (LLVM leaves such loop nests scalar over lanes: it cannot prove that
-    ``b`` and ``c`` do not overlap)."""
+def _product(a_t: FloatArray, b: FloatArray, b0: int, c: FloatArray, c0: int) -> None:
+    """Rows ``c0 ... c0 + m`` of ``c`` [., lanes] = ``a_t.T`` [m, n] times rows ``b0 ... b0 + n``
+    of ``b`` [., lanes], for ``a_t`` [n, m] (the matrix transposed).
+
+    One lane: the sum of each row in the order of ``f`` (as a scalar loop), accumulated for all
+    rows at once with the rows innermost, so that the loop over rows vectorizes; no array views
+    (each costs two atomic reference-count updates). Several lanes: dgemm (LLVM leaves the
+    loop nest scalar over lanes: it cannot prove that ``b`` and ``c`` do not overlap).
+    """
+    n, m = a_t.shape
     if _WIDTH == 1:
-        for r in range(a.shape[0]):
-            total = 0.0
-            for f in range(a.shape[1]):
-                total += a[r, f] * b[f, 0]
-            c[r, 0] = total
-    elif a.shape[0] and a.shape[1]:
-        np.dot(a, b, c)
+        first = np.uint64(c0)  # unsigned rows: no negative-index wrap, so the loop vectorizes
+        for r in range(m):
+            c[first + np.uint64(r), 0] = 0.0
+        for f in range(n):
+            factor = b[b0 + f, 0]
+            for r in range(m):
+                c[first + np.uint64(r), 0] += a_t[f, r] * factor
+    elif m and n:
+        np.dot(a_t.T, b[b0 : b0 + n], c[c0 : c0 + m])
     else:
-        c[:, :] = 0.0
+        c[c0 : c0 + m] = 0.0
 
 
 @_kernel
@@ -554,8 +574,6 @@ def _derivative_lanes(
     eta_dot0 = eta0 + n_active
     lanes = _WIDTH
     fe, ro, ra, rb, _, _, _ = _lane_blocks(p)
-    query = scratch[scratch.size - 3 :]
-    cell = iscratch[n_qs:]
     wind = p.wind_e
     gust = n_c + n_e
 
@@ -647,8 +665,10 @@ def _derivative_lanes(
         for j in range(lanes):
             work[fe + eta0 + m, j] = x[N_RIGID + i, j]
             work[fe + eta_dot0 + m, j] = x[N_RIGID + n_d + i, j] / work[_W_SPEED, j]
-    _product(p.matrix, work[fe : fe + n_features], work[ro : ro + n_rows])
+    _product(p.matrix_t, work, fe, work, ro)
     if p.table_row.size:
+        query = scratch[scratch.size - 3 :]
+        cell = iscratch[n_qs:]
         for j in range(lanes):
             query[0], query[1], query[2] = work[_W_ALPHA, j], work[_W_BETA, j], work[_W_MACH, j]
             for t in range(p.table_row.size):
@@ -835,39 +855,19 @@ def _outputs_lanes(
     modal = eq + 3 * n_qs  # workspace rows: shapes times η, shapes times η̇, shapes times η̈
     rates = modal + 6 * n_stations
     accelerations = rates + 6 * n_stations
-    eta_rows = y[_N_CG_OUTPUTS : _N_CG_OUTPUTS + n_active]
-    eta_dot_rows = y[_N_CG_OUTPUTS + n_active : _N_CG_OUTPUTS + 2 * n_active]
-    eta_ddot_rows = out[N_RIGID + n_d : N_RIGID + 2 * n_d]
-    if lanes > 1:
-        _product(p.station_modal, eta_rows, work[modal:rates])
-        _product(p.station_modal, eta_dot_rows, work[rates:accelerations])
-        _product(
-            p.station_dynamic, eta_ddot_rows, work[accelerations : accelerations + 3 * n_stations]
-        )
+    _product(p.station_modal, y, _N_CG_OUTPUTS, work, modal)
+    _product(p.station_modal, y, _N_CG_OUTPUTS + n_active, work, rates)
+    _product(p.station_dynamic, out, N_RIGID + n_d, work, accelerations)
     for s in range(n_stations):
         base = _N_CG_OUTPUTS + 2 * n_active + _N_STATION_OUTPUTS * s
-        if lanes == 1:
-            for k in range(12):
-                source = _N_CG_OUTPUTS if k < 6 else _N_CG_OUTPUTS + n_active
-                row = k if k < 9 else k + 6
-                total = 0.0
-                for a in range(n_active):
-                    total += p.station_modal[6 * s + k % 6, a] * y[source + a, 0]
-                y[base + row, 0] = total
-            for k in range(3):
-                total = 0.0
-                for i in range(n_d):
-                    total += p.station_dynamic[3 * s + k, i] * out[N_RIGID + n_d + i, 0]
-                y[base + 9 + k, 0] = total
-        else:
-            for k in range(6):
-                for j in range(lanes):
-                    y[base + k, j] = work[modal + 6 * s + k, j]  # displacement, rotation
-            for k in range(3):
-                for j in range(lanes):
-                    y[base + 6 + k, j] = work[rates + 6 * s + k, j]  # deformation rate
-                    y[base + 9 + k, j] = work[accelerations + 3 * s + k, j]  # elastic accel.
-                    y[base + 15 + k, j] = work[rates + 6 * s + 3 + k, j]  # rotation rate
+        for k in range(6):
+            for j in range(lanes):
+                y[base + k, j] = work[modal + 6 * s + k, j]  # displacement, rotation
+        for k in range(3):
+            for j in range(lanes):
+                y[base + 6 + k, j] = work[rates + 6 * s + k, j]  # deformation rate
+                y[base + 9 + k, j] = work[accelerations + 3 * s + k, j]  # elastic accel.
+                y[base + 15 + k, j] = work[rates + 6 * s + 3 + k, j]  # rotation rate
         px, py, pz = p.station_position[s, 0], p.station_position[s, 1], p.station_position[s, 2]
         for j in range(lanes):
             vx, vy, vz = x[0, j], x[1, j], x[2, j]
