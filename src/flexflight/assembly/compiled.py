@@ -860,21 +860,15 @@ def _outputs_lanes(
     _product(p.station_dynamic, out, N_RIGID + n_d, work, accelerations)
     for s in range(n_stations):
         base = _N_CG_OUTPUTS + 2 * n_active + _N_STATION_OUTPUTS * s
-        for k in range(6):
-            for j in range(lanes):
-                y[base + k, j] = work[modal + 6 * s + k, j]  # displacement, rotation
-        for k in range(3):
-            for j in range(lanes):
-                y[base + 6 + k, j] = work[rates + 6 * s + k, j]  # deformation rate
-                y[base + 9 + k, j] = work[accelerations + 3 * s + k, j]  # elastic accel.
-                y[base + 15 + k, j] = work[rates + 6 * s + 3 + k, j]  # rotation rate
+        shape, rate, elastic = modal + 6 * s, rates + 6 * s, accelerations + 3 * s
         px, py, pz = p.station_position[s, 0], p.station_position[s, 1], p.station_position[s, 2]
-        for j in range(lanes):
+        for j in range(lanes):  # one pass: the products are read once, each output stored once
             vx, vy, vz = x[0, j], x[1, j], x[2, j]
             wx, wy, wz = x[3, j], x[4, j], x[5, j]
             dwx, dwy, dwz = out[3, j], out[4, j], out[5, j]
-            rx, ry, rz = px + y[base + 0, j], py + y[base + 1, j], pz + y[base + 2, j]
-            sx, sy, sz = y[base + 6, j], y[base + 7, j], y[base + 8, j]
+            dx, dy, dz = work[shape + 0, j], work[shape + 1, j], work[shape + 2, j]
+            rx, ry, rz = px + dx, py + dy, pz + dz
+            sx, sy, sz = work[rate + 0, j], work[rate + 1, j], work[rate + 2, j]
             # ω × (ω × r)
             cx, cy, cz = wy * rz - wz * ry, wz * rx - wx * rz, wx * ry - wy * rx
             ax = (
@@ -882,29 +876,34 @@ def _outputs_lanes(
                 + (dwy * rz - dwz * ry)
                 + (wy * cz - wz * cy)
                 + 2 * (wy * sz - wz * sy)
-                + y[base + 9, j]
+                + work[elastic + 0, j]
             )
             ay = (
                 (out[1, j] + (wz * vx - wx * vz))
                 + (dwz * rx - dwx * rz)
                 + (wz * cx - wx * cz)
                 + 2 * (wz * sx - wx * sz)
-                + y[base + 10, j]
+                + work[elastic + 1, j]
             )
             az = (
                 (out[2, j] + (wx * vy - wy * vx))
                 + (dwx * ry - dwy * rx)
                 + (wx * cy - wy * cx)
                 + 2 * (wx * sy - wy * sx)
-                + y[base + 11, j]
+                + work[elastic + 2, j]
             )
-            y[base + 9, j], y[base + 10, j], y[base + 11, j] = ax, ay, az
-            y[base + 12, j] = (ax - G0 * work[_W_C + 6, j]) / G0
+            y[base + 0, j], y[base + 1, j], y[base + 2, j] = dx, dy, dz  # displacement
+            y[base + 3, j] = work[shape + 3, j]  # rotation
+            y[base + 4, j] = work[shape + 4, j]
+            y[base + 5, j] = work[shape + 5, j]
+            y[base + 6, j], y[base + 7, j], y[base + 8, j] = sx, sy, sz  # deformation rate
+            y[base + 9, j], y[base + 10, j], y[base + 11, j] = ax, ay, az  # inertial accel.
+            y[base + 12, j] = (ax - G0 * work[_W_C + 6, j]) / G0  # load factor
             y[base + 13, j] = (ay - G0 * work[_W_C + 7, j]) / G0
             y[base + 14, j] = (az - G0 * work[_W_C + 8, j]) / G0 * -1.0
-            y[base + 15, j] = wx + y[base + 15, j]
-            y[base + 16, j] = wy + y[base + 16, j]
-            y[base + 17, j] = wz + y[base + 17, j]
+            y[base + 15, j] = wx + work[rate + 3, j]  # local rates
+            y[base + 16, j] = wy + work[rate + 4, j]
+            y[base + 17, j] = wz + work[rate + 5, j]
 
 
 @_kernel
