@@ -9,7 +9,10 @@ Measures, in one process and on the same input histories:
 * the compiled (numba) RK4 ``flexflight.assembly.compiled.compiled_rk4``,
   one thread and all of numba's threads (batches in blocks of ``LANES`` runs, SIMD
   over the runs), and ``compiled_rk4_outputs`` with the outputs evaluated in its
-  step loop,
+  step loop, and simulate() with an output selection (``outputs=``, what an envelope or
+  Monte Carlo batch stores) beside simulate() with all outputs,
+* the per-call cost of the one-lane compiled derivative and outputs (single runs, the
+  piloted engine), in thread CPU time,
 * JSBSim running its own ``scripts/737_cruise.xml`` with output disabled, as
   fast as it goes (no real-time pacing), at the script's own step.
 
@@ -53,6 +56,9 @@ DOUBLET_AMPLITUDE = np.deg2rad(2.0)  # [rad], single run; the batch spans 0.5 to
 JSBSIM_SCRIPT = "scripts/737_cruise.xml"
 MIN_TIMED = 1.0  # [s] of timed calls per figure
 MAX_CALLS = 200
+SELECTED_OUTPUTS = ("alpha", "q", "nz", "nz_acc_tip_left_fwd", "nz_acc_tip_right_fwd")
+"""The outputs of the selection rows: a gust or ride Monte Carlo's signals."""
+KERNEL_CALLS = 20_000  # calls per timing of the one-lane kernels
 
 
 @dataclass(frozen=True)
@@ -218,6 +224,63 @@ def simd_counts(dispatcher: Any) -> dict[str, int]:
     return dict(sorted(counts.items()))
 
 
+def one_lane_costs(
+    compiled: Any, system: Any, state: FloatArray, inputs: FloatArray
+) -> list[float]:
+    """Thread CPU time per call [s] of the one-lane compiled derivative and outputs at
+    ``state`` [n_x] and ``inputs`` [n_u]: best of 7 timings of a compiled loop of
+    ``KERNEL_CALLS`` calls each (no Python between the calls)."""
+    import numba
+
+    kernels = compiled._compiled(1)
+    derivative, outputs = kernels._derivative_lanes, kernels._outputs_lanes
+
+    @numba.njit
+    def loop(
+        p: Any,
+        x: Any,
+        u: Any,
+        out: Any,
+        work: Any,
+        scratch: Any,
+        iscratch: Any,
+        status: Any,
+        y: Any,
+        n: int,
+        with_outputs: bool,
+    ) -> None:
+        for _ in range(n):
+            if with_outputs:
+                outputs(p, x, out, work, y)
+            else:
+                derivative(p, x, u, out, work, scratch, iscratch, status)
+
+    p = compiled.compiled_parameters(system.params)
+    n_work, n_scratch, n_iscratch = kernels._workspace_sizes(p)
+    x = np.ascontiguousarray(state[:, None])
+    arrays = (
+        p,
+        x,
+        np.ascontiguousarray(inputs[:, None]),
+        np.empty_like(x),
+        np.empty((n_work, 1)),
+        np.empty(n_scratch),
+        np.empty(n_iscratch, dtype=np.int64),
+        np.empty(1, dtype=np.int64),
+        np.empty((compiled.output_count(p), 1)),
+    )
+    costs = []
+    for with_outputs in (False, True):
+        loop(*arrays, 1, False)  # compile; the workspace of a derivative for the outputs
+        walls = []
+        for _ in range(7):
+            start = time.thread_time()
+            loop(*arrays, KERNEL_CALLS, with_outputs)
+            walls.append(time.thread_time() - start)
+        costs.append(min(walls) / KERNEL_CALLS)
+    return costs
+
+
 def table(timings: list[Timing], naive: Timing, jsbsim: Timing) -> list[str]:
     """Markdown table rows of the timings."""
     single = {t.family: t for t in timings if t.runs == 1}
@@ -283,6 +346,8 @@ def measure(args: argparse.Namespace, cache_dir: str) -> int:
 
     def run_simulate(values: FloatArray) -> Any:
         return simulate(system, point, args.duration, {"midboard": values}, method=method)
+
+    system.outputs.indices(SELECTED_OUTPUTS)  # the selection rows' outputs exist
 
     single = run_simulate(single_input)
     batch = run_simulate(batch_input)
@@ -362,6 +427,28 @@ def measure(args: argparse.Namespace, cache_dir: str) -> int:
             )
         )
 
+    for values, runs in ((single_input, 1), (batch_input, args.batch)):
+        label = (
+            f"compiled: simulate(RK4(0.005, compiled=True)), outputs={len(SELECTED_OUTPUTS)} "
+            "selected"
+        )
+        compiled_rows.append(
+            (
+                label,
+                runs,
+                "compiled-sim-selected",
+                threads,
+                lambda values=values: simulate(
+                    system,
+                    point,
+                    args.duration,
+                    {"midboard": values},
+                    method=compiled_method,
+                    outputs=SELECTED_OUTPUTS,
+                ),
+            )
+        )
+
     def on_threads(count: int, function: Callable[[], object]) -> Callable[[], float]:
         def run() -> float:
             numba.set_num_threads(count)
@@ -373,6 +460,7 @@ def measure(args: argparse.Namespace, cache_dir: str) -> int:
     for (label, runs, family, _, _), (wall, calls) in zip(compiled_rows, walls, strict=True):
         timings.append(Timing(label, runs, simulated, wall, calls, STEP, family))
     numba.set_num_threads(threads)
+    derivative_cost, outputs_cost = one_lane_costs(compiled, system, x1[0], u1[0, 0])
     output_walls = [
         best_of(repeats, timed(lambda h=h: system.output(0.0, h.states, h.inputs)))[0]
         for h in (single, batch)
@@ -405,6 +493,9 @@ def measure(args: argparse.Namespace, cache_dir: str) -> int:
     sim_one, sim_many = timings[1], timings[2]
     compiled_sim_one, compiled_sim_many = timings[8], timings[9]
     fused_one, fused_many_1, fused_many = timings[10], timings[11], timings[12]
+    selected_one, selected_many = timings[13], timings[14]
+    outputs_mb = times.size * args.batch * len(system.outputs) * 8 / 1e6
+    selected_mb = times.size * args.batch * len(SELECTED_OUTPUTS) * 8 / 1e6
     batch_gain = compiled_one.wall_per_run / compiled_many.wall_per_run
     simd = simd_counts(compiled._compiled(compiled.LANES)._derivative_lanes)
     simd_one = simd_counts(compiled._compiled(1)._derivative_lanes)
@@ -469,6 +560,15 @@ def measure(args: argparse.Namespace, cache_dir: str) -> int:
         f"compiled_rk4, one run {fused_one.wall / compiled_one.wall:.2f}x, {args.batch} runs "
         f"{fused_many.wall / compiled_many.wall:.2f}x ({threads} threads), "
         f"{fused_many_1.wall / compiled_many_1.wall:.2f}x (1 thread).",
+        f"- Output selection, simulate(..., outputs={list(SELECTED_OUTPUTS)}) over "
+        f"compiled_rk4: one run {selected_one.wall / compiled_one.wall:.2f}x, {args.batch} runs "
+        f"{selected_many.wall / compiled_many.wall:.2f}x; its outputs array of {args.batch} "
+        f"runs is {selected_mb:.3g} MB instead of {outputs_mb:.3g} MB for all "
+        f"{len(system.outputs)} outputs (every output is still evaluated, only these stored).",
+        f"- One-lane compiled kernels (single runs; the piloted engine's "
+        f"derivative_compiled), thread CPU time per call at the trim state, best of 7 loops "
+        f"of {KERNEL_CALLS:,} calls: derivative {derivative_cost * 1e9:.0f} ns, outputs "
+        f"{outputs_cost * 1e9:.0f} ns.",
     ]
     print("\n".join(rows))
     print()

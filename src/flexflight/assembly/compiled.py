@@ -251,17 +251,19 @@ def _compiled(width: int = 1) -> types.SimpleNamespace:
         )
         # one on-disk cache entry per width (numba keys its cache by the qualified name)
         rebuilt.__qualname__ = function.__qualname__ + ("" if width == 1 else f"_{width}_lanes")
-        parallel = function.__name__ == "_rk4_batch"
+        # without numba's runtime (no reference counts) unless the kernel allocates or, in a
+        # build of several lanes, calls dgemm (_product): a call otherwise increments and
+        # decrements, atomically, the count of every array it is passed (some 30 in
+        # CompiledParameters), which cost as much as the derivative's arithmetic; numba's own
+        # allocation-free helpers are compiled so too (its private option ``_nrt``)
+        runtime: dict[str, Any] = {
+            "_nrt": function.__name__ in _ALLOCATING or (width > 1 and function is _product)
+        }
         namespace[function.__name__] = numba.njit(
             cache=True,
             error_model="numpy",
-            parallel=parallel,
-            # without numba's runtime (no reference counts) unless the kernel allocates or,
-            # in a build of several lanes, calls dgemm (_product): a call otherwise
-            # increments and decrements, atomically, the count of every array it is passed
-            # (some 30 in CompiledParameters), which cost as much as the derivative's
-            # arithmetic; numba's own allocation-free helpers are compiled so too
-            _nrt=function.__name__ in _ALLOCATING or (width > 1 and function is _product),
+            parallel=function.__name__ == "_rk4_batch",
+            **runtime,
         )(rebuilt)
     kernels = {f.__name__: namespace[f.__name__] for f in _KERNELS}
     # one block needs no thread pool: waking its threads costs milliseconds on a loaded machine
@@ -907,6 +909,31 @@ def _outputs_lanes(
 
 
 @_kernel
+def _sample_outputs(
+    p: CompiledParameters,
+    x: FloatArray,
+    out: FloatArray,
+    work: FloatArray,
+    y: FloatArray,
+    sample: FloatArray,
+    first: int,
+    columns: IntArray,
+    every: bool,
+) -> None:
+    """:func:`_outputs_lanes` of the lanes ``x``: outputs ``columns`` [n_c] into rows
+    ``first ...`` of ``sample`` [k, n_c] (one time sample). With ``every`` (``columns`` is
+    0 ... n_y − 1) one lane writes them there directly (its row, transposed, is a [n_y, 1]
+    view); otherwise they pass through ``y`` [n_y, lanes]."""
+    if _WIDTH == 1 and every:
+        _outputs_lanes(p, x, out, work, sample[first : first + 1].T)
+    else:
+        _outputs_lanes(p, x, out, work, y)
+        for j in range(_WIDTH):
+            for i in range(columns.size):
+                sample[first + j, i] = y[columns[i], j]
+
+
+@_kernel
 def _derivative_batch(
     p: CompiledParameters, x: FloatArray, u: FloatArray, out: FloatArray, status: IntArray
 ) -> None:
@@ -939,6 +966,7 @@ def _rk4_batch(
     commands: FloatArray,
     states: FloatArray,
     outputs: FloatArray,
+    columns: IntArray,
     failed: IntArray,
     failed_time: FloatArray,
     failed_state: FloatArray,
@@ -948,19 +976,23 @@ def _rk4_batch(
     interpolated linearly to the stage times (mid-step mean, end-of-step sample).
 
     Runs are integrated in blocks of the width (``k`` a multiple of it), the run axis
-    innermost (:func:`_derivative_lanes`); blocks run in parallel. ``states`` [n_t, k, n_x] receives
-    the trajectories and, unless it is empty, ``outputs`` [n_t, k, n_y] the outputs at every
-    sample (:func:`_outputs_lanes`, from the first stage of each step: the state and input of
-    the sample). A run whose stage state leaves the envelope stops (its later states NaN):
-    ``failed[j]`` [k] receives its envelope status (INSIDE for a run that completed),
-    ``failed_time[j]`` and ``failed_state[j]`` [k, n_x] the stage time and state. The
-    arithmetic is that of :func:`flexflight.core.integrators.rk4_step`.
+    innermost (:func:`_derivative_lanes`); blocks run in parallel. ``states`` [n_t, k, n_x]
+    receives the trajectories and, unless it is empty, ``outputs`` [n_t, k, n_c] the outputs
+    ``columns`` [n_c] (indices into the n_y of :func:`_outputs_lanes`) at every sample (from
+    the first stage of each step: the state and input of the sample). A run whose stage
+    state leaves the envelope stops (its later states NaN): ``failed[j]`` [k] receives its
+    envelope status (INSIDE for a run that completed), ``failed_time[j]`` and
+    ``failed_state[j]`` [k, n_x] the stage time and state. The arithmetic is that of
+    :func:`flexflight.core.integrators.rk4_step`.
     """
     n_t = times.size
     n_runs, n_x = x0.shape
     n_u = commands.shape[2]
-    n_y = outputs.shape[2]
+    n_y = _output_count(p)
     with_outputs = outputs.shape[0] > 0
+    every = columns.size == n_y  # all outputs, in their order
+    for i in range(columns.size):
+        every = every and columns[i] == i
     n_work, n_scratch, n_iscratch = _workspace_sizes(p)
     m = _WIDTH
     for block in _prange(n_runs // m):
@@ -988,10 +1020,7 @@ def _rk4_batch(
             if n == n_t - 1:  # the last sample: its outputs only
                 if with_outputs:
                     _derivative_lanes(p, x, u_start, slopes[0], work, scratch, iscratch, status)
-                    _outputs_lanes(p, x, slopes[0], work, y)
-                    for j in range(m):
-                        for i in range(n_y):
-                            outputs[n, first + j, i] = y[i, j]
+                    _sample_outputs(p, x, slopes[0], work, y, outputs[n], first, columns, every)
                 break
             dt = times[n + 1] - times[n]
             half = dt / 2
@@ -1011,10 +1040,7 @@ def _rk4_batch(
                 u_stage = u_start if s == 0 else (u_mid if s < 3 else u_end)
                 _derivative_lanes(p, stage, u_stage, slopes[s], work, scratch, iscratch, status)
                 if s == 0 and with_outputs:
-                    _outputs_lanes(p, stage, slopes[0], work, y)
-                    for j in range(m):
-                        for i in range(n_y):
-                            outputs[n, first + j, i] = y[i, j]
+                    _sample_outputs(p, stage, slopes[0], work, y, outputs[n], first, columns, every)
                 for j in range(m):
                     if status[j] != INSIDE and failed[first + j] == INSIDE:
                         failed[first + j] = status[j]
@@ -1144,7 +1170,7 @@ def rk4_compiled(
         If a run leaves the standard atmosphere's altitude range or its airspeed
         falls near zero; the message names the first such run, the time and the state.
     """
-    states, _ = _integrate(p, times, x0, commands, linear_inputs, False, out, None)
+    states, _ = _integrate(p, times, x0, commands, linear_inputs, None, out, None)
     return states
 
 
@@ -1156,17 +1182,20 @@ def rk4_outputs_compiled(
     linear_inputs: bool = False,
     *,
     out: tuple[FloatArray, FloatArray] | None = None,
+    columns: object = None,
 ) -> tuple[FloatArray, FloatArray]:
     """:func:`rk4_compiled` that also evaluates the outputs at every sample in the step loop.
 
-    ``out``, when given, holds C-contiguous float64 arrays [n_t, k, n_x] and [n_t, k, n_y]
+    ``columns``, when given, are the indices [n_c] (into the n_y outputs, in the order of
+    ``System.outputs``) of the outputs to store, in that order; None stores all of them.
+    ``out``, when given, holds C-contiguous float64 arrays [n_t, k, n_x] and [n_t, k, n_c]
     to integrate into (returned) instead of new ones.
 
     Returns
     -------
     tuple[FloatArray, FloatArray]
-        States [n_t, k, n_x] and outputs [n_t, k, n_y], the latter equal to
-        ``System.output(0.0, states, commands)`` to round-off (same order and units).
+        States [n_t, k, n_x] and outputs [n_t, k, n_c], the latter equal to
+        ``System.output(0.0, states, commands)[..., columns]`` to round-off (same units).
         The outputs of a sample are read from the first RK4 stage of its step (the
         sample's own state and input), so they cost about one output evaluation and
         no extra derivative, except at the last sample.
@@ -1174,19 +1203,42 @@ def rk4_outputs_compiled(
     Raises
     ------
     ModelError, FlightEnvelopeError
-        As :func:`rk4_compiled`.
+        As :func:`rk4_compiled`, or for columns that are not distinct output indices.
     """
     states, outputs = (None, None) if out is None else out
-    return _integrate(p, times, x0, commands, linear_inputs, True, states, outputs)
+    return _integrate(p, times, x0, commands, linear_inputs, _columns(p, columns), states, outputs)
+
+
+def _columns(p: CompiledParameters, columns: object) -> IntArray:
+    """``columns`` checked to be distinct indices of the outputs (int64 [n_c]); all if None."""
+    n_y = output_count(p)
+    if columns is None:
+        return np.arange(n_y, dtype=np.int64)
+    array = np.asarray(columns)
+    if (
+        array.ndim != 1
+        or (array.size and array.dtype.kind not in "iu")
+        or np.any((array < 0) | (array >= n_y))
+        or np.unique(array).size != array.size
+    ):
+        raise ModelError(
+            f"columns: expected distinct indices of the {n_y} outputs (0 to {n_y - 1}), "
+            f"got {array.tolist()}"
+        )
+    return np.ascontiguousarray(array, dtype=np.int64)
 
 
 def output_count(p: CompiledParameters) -> int:
     """Length of the output vector of :func:`rk4_outputs_compiled` [-]."""
-    return (
-        _N_CG_OUTPUTS
-        + 2 * int(p.omega.size)
-        + _N_STATION_OUTPUTS * int(p.station_position.shape[0])
-    )
+    return _output_count(p)
+
+
+@_kernel
+def _output_count(p: CompiledParameters) -> int:
+    """Length of the output vector [-]: :data:`_N_CG_OUTPUTS`, η and η̇, the stations'."""
+    n_stations: int = p.station_position.shape[0]
+    n_active: int = p.omega.size
+    return _N_CG_OUTPUTS + 2 * n_active + _N_STATION_OUTPUTS * n_stations
 
 
 def _integrate(
@@ -1195,12 +1247,12 @@ def _integrate(
     x0: object,
     commands: object,
     linear_inputs: bool,
-    with_outputs: bool,
+    columns: IntArray | None,
     states_out: FloatArray | None,
     outputs_out: FloatArray | None,
 ) -> tuple[FloatArray, FloatArray]:
-    """States [n_t, k, n_x] and outputs [n_t, k, n_y] (empty [0, k, 0] without outputs), into
-    ``states_out`` and ``outputs_out`` when given."""
+    """States [n_t, k, n_x] and the outputs ``columns`` [n_t, k, n_c] (empty [0, k, 0] for
+    None), into ``states_out`` and ``outputs_out`` when given."""
     t = np.ascontiguousarray(times, dtype=np.float64)
     x_array, u_array = _checked(p, x0, commands)
     if t.ndim != 1 or x_array.ndim != 2 or u_array.shape[:2] != (t.size, x_array.shape[0]):
@@ -1211,10 +1263,13 @@ def _integrate(
     runs, n_x = x_array.shape
     states = _destination(states_out, (t.size, runs, n_x), "states")
     outputs = (
-        _destination(outputs_out, (t.size, runs, output_count(p)), "outputs")
-        if with_outputs
-        else np.empty((0, runs, 0))
+        np.empty((0, runs, 0))
+        if columns is None
+        else _destination(outputs_out, (t.size, runs, columns.size), "outputs")
     )
+    # no outputs asked for: none evaluated (the kernels take an empty [0, k, 0] array)
+    stored = outputs if outputs.shape[2] else np.empty((0, runs, 0))
+    columns = np.empty(0, dtype=np.int64) if columns is None else columns
     failed = np.empty(runs, dtype=np.int64)
     failed_time = np.empty(runs)
     failed_state = np.empty_like(x_array)
@@ -1224,7 +1279,7 @@ def _integrate(
             continue
         whole = part.stop - part.start == runs
         part_states = states if whole else np.empty((t.size, part.stop - part.start, n_x))
-        part_outputs = outputs if whole else np.empty_like(outputs[:, part])
+        part_outputs = stored if whole else np.empty_like(stored[:, part])
         kernels = _compiled(width)
         one_block = part.stop - part.start == width
         (kernels._rk4_serial if one_block else kernels._rk4_batch)(
@@ -1234,6 +1289,7 @@ def _integrate(
             u_array if whole else np.ascontiguousarray(u_array[:, part]),
             part_states,
             part_outputs,
+            columns,
             failed[part],
             failed_time[part],
             failed_state[part],
@@ -1241,7 +1297,7 @@ def _integrate(
         )
         if not whole:
             states[:, part] = part_states
-            outputs[:, part] = part_outputs
+            stored[:, part] = part_outputs
     bad = np.flatnonzero(failed != INSIDE)
     if bad.size:
         run = int(bad[0])

@@ -10,7 +10,7 @@ the batch axis at once.
 from __future__ import annotations
 
 import warnings
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -90,6 +90,7 @@ def simulate(
     method: RK4 | Adaptive | None = None,
     limits: bool = True,
     progress: Progress | None = None,
+    outputs: Sequence[str] | None = None,
 ) -> TimeHistory:
     """Simulate ``system`` for ``duration`` [s] from ``initial`` (OperatingPoint or TrimPoint).
 
@@ -104,9 +105,14 @@ def simulate(
         Apply control deflection and rate limits.
     progress
         Called with the completed fraction (0..1) during the run.
+    outputs
+        Names of the outputs to keep (``system.outputs``), in that order; None keeps all.
+        An envelope or Monte Carlo batch that needs a few signals stores only those
+        (the compiled RK4 writes only them).
     """
     point = getattr(initial, "point", initial)
     method = RK4() if method is None else method
+    columns = _output_columns(system, outputs)
     step = method.step if isinstance(method, RK4) else method.sample
     if not duration > 0:
         raise ModelError(f"duration must be positive [s], got {duration}")
@@ -119,26 +125,50 @@ def simulate(
     runs = commands.shape[1]
     x0 = np.broadcast_to(x0, (runs, x0.shape[1])).copy()
     stop: str | None = None
-    outputs: FloatArray | None = None
     if isinstance(method, RK4):
         _check_step(system, method.step)
-        integrator = _compiled_integrator(system) if method.compiled else _numpy_integrator(system)
-        n_outputs = len(system.outputs) if method.compiled else None
-        states, outputs, stop = _with_progress(integrator, times, x0, commands, progress, n_outputs)
+        if method.compiled:
+            integrator = _compiled_integrator(system, columns)
+            n_outputs: int | None = len(system.outputs) if columns is None else len(columns)
+        else:
+            integrator, n_outputs = _numpy_integrator(system), None
+        states, values, stop = _with_progress(integrator, times, x0, commands, progress, n_outputs)
     else:
-        states = _adaptive(system, times, x0, commands, method)
+        states, values = _adaptive(system, times, x0, commands, method), None
     if stop is not None:
         good = int(np.argmax(~np.all(np.isfinite(states), axis=(1, 2)))) or times.size
         kept = None
         while kept is None:  # the last samples reached may lie outside the envelope themselves
             try:
-                kept = _history(system, method, times[:good], states[:good], commands[:good])
+                kept = _history(
+                    system, method, times[:good], states[:good], commands[:good], columns
+                )
             except FlightEnvelopeError:
                 if good == 1:
                     raise
                 good -= 1
         raise SimulationError(f"{stop}; kept 0 to {times[good - 1]:.6g} s", kept)
-    return _history(system, method, times, states, commands, outputs)
+    return _history(system, method, times, states, commands, columns, values)
+
+
+def _output_columns(system: System, outputs: Sequence[str] | None) -> list[int] | None:
+    """Positions in ``system.outputs`` of the output names asked for (None: all), checked."""
+    if outputs is None:
+        return None
+    names = system.outputs.names
+    if isinstance(outputs, str):
+        raise ModelError(
+            f"outputs: expected a sequence of output names, got the string {outputs!r}"
+        )
+    for name in outputs:
+        if name not in names:
+            raise ModelError(
+                f"outputs: unknown output {name!r}; the outputs are {', '.join(names)}"
+            )
+    repeated = sorted({name for name in outputs if list(outputs).count(name) > 1})
+    if repeated:
+        raise ModelError(f"outputs: {', '.join(map(repr, repeated))} given more than once")
+    return [names.index(name) for name in outputs]
 
 
 def _history(
@@ -147,11 +177,20 @@ def _history(
     times: FloatArray,
     states: FloatArray,
     inputs: FloatArray,
+    columns: list[int] | None,
     outputs: FloatArray | None = None,
 ) -> TimeHistory:
-    """The time history; ``outputs`` [n_t, n_runs, n_y] are evaluated here when not given."""
+    """The time history; ``outputs`` [n_t, n_runs, n_c] (those at ``columns`` of
+    ``system.outputs``, all for None) are evaluated here when not given."""
     if outputs is None:
         outputs = system.output(0.0, states, inputs)
+        if columns is not None:
+            outputs = np.ascontiguousarray(outputs[..., columns])
+    names = (
+        system.outputs
+        if columns is None
+        else system.outputs.subset(system.outputs.names[c] for c in columns)
+    )
     return TimeHistory(
         times=times,
         states=states,
@@ -159,7 +198,7 @@ def _history(
         outputs=outputs,
         state_names=system.states,
         input_names=system.inputs,
-        output_names=system.outputs,
+        output_names=names,
         attributes={
             "aircraft": system.aircraft.name,
             "mass_case": system.mass_case,
@@ -255,7 +294,7 @@ def _numpy_integrator(system: System) -> Integrator:
     return integrate
 
 
-def _compiled_integrator(system: System) -> Integrator:
+def _compiled_integrator(system: System, columns: list[int] | None = None) -> Integrator:
     # numba only on first use
     from flexflight.assembly.compiled import (
         compiled_parameters,
@@ -275,7 +314,9 @@ def _compiled_integrator(system: System) -> Integrator:
         if outputs is None:
             rk4_compiled(params, times, x0, commands, out=states)
         else:
-            rk4_outputs_compiled(params, times, x0, commands, out=(states, outputs))
+            rk4_outputs_compiled(
+                params, times, x0, commands, out=(states, outputs), columns=columns
+            )
 
     return integrate
 

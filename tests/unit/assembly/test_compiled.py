@@ -260,6 +260,28 @@ def test_outputs_equal_system_output(name: str) -> None:
     np.testing.assert_allclose(outputs, expected, rtol=1e-12, atol=1e-12)
 
 
+def test_output_columns_store_those_outputs_and_bad_columns_are_refused() -> None:
+    """``columns`` stores the chosen outputs in their order, bitwise the same columns of all
+    outputs (the same evaluation), for a block of 16 lanes and a single run; none stores an
+    empty array. Indices out of range, repeated or not integers are one-line errors."""
+    system = SYSTEMS["body-mixed-modes-wind"]
+    x, u = _random_states(system, 17, seed=5)
+    x[:, 12] = -1000.0
+    times = np.array([0.0, 0.002, 0.004])
+    commands = np.broadcast_to(u, (times.size, *u.shape))
+    p = compiled.compiled_parameters(system.params)
+    states, every = compiled.rk4_outputs_compiled(p, times, x, commands)
+    columns = [compiled.output_count(p) - 1, 0, 7]
+    chosen_states, chosen = compiled.rk4_outputs_compiled(p, times, x, commands, columns=columns)
+    assert np.array_equal(chosen, every[..., columns])
+    assert np.array_equal(chosen_states, states)
+    _, none = compiled.rk4_outputs_compiled(p, times, x, commands, columns=[])
+    assert none.shape == (times.size, 17, 0)
+    for bad in ([0, 0], [-1], [compiled.output_count(p)], [0.5], [[0]]):
+        with pytest.raises(ModelError, match=r"^columns: expected distinct indices of the "):
+            compiled.rk4_outputs_compiled(p, times, x, commands, columns=bad)
+
+
 def test_a_batch_of_blocks_equals_numpy_and_stops_a_failing_lane_alone() -> None:
     """35 runs (two blocks of 16 lanes and three single runs); one run per block climbs out
     of the atmosphere: the error names the first, at the numpy path's time."""

@@ -131,3 +131,39 @@ def test_compiled_batch_with_outputs_equals_the_numpy_path(trimmed):
     assert compiled_run.outputs.shape == (times.size, 17, len(system.outputs))
     assert np.allclose(compiled_run.states, numpy_run.states, rtol=1e-11, atol=1e-11)
     assert np.allclose(compiled_run.outputs, numpy_run.outputs, rtol=1e-10, atol=1e-10)
+
+
+@pytest.mark.parametrize("compiled", [False, True], ids=["numpy", "compiled"])
+def test_an_output_selection_keeps_those_outputs_in_that_order(trimmed, compiled):
+    """outputs=(names) stores only those outputs, equal to the same columns of a full run;
+    17 runs cover the compiled block of 16 lanes and a single run."""
+    system, tp = trimmed
+    times = np.arange(0.0, 0.2 + 0.0025, 0.005)
+    inputs = {"elevator": doublet(times, 1.0, 0.05, 0.05)[:, None] * np.linspace(-0.02, 0.02, 17)}
+    method = RK4(compiled=compiled)
+    names = [system.outputs.names[i] for i in (7, 0, len(system.outputs) - 1)]
+    full = simulate(system, tp, 0.2, inputs, method=method)
+    chosen = simulate(system, tp, 0.2, inputs, method=method, outputs=names)
+    assert chosen.output_names.names == tuple(names)
+    assert chosen.outputs.shape == (times.size, 17, 3)
+    columns = [system.outputs.index(n) for n in names]
+    assert np.array_equal(chosen.outputs, full.outputs[..., columns])
+    assert np.array_equal(chosen.states, full.states)
+    none = simulate(system, tp, 0.2, inputs, method=method, outputs=())
+    assert none.outputs.shape == (times.size, 17, 0)
+
+
+@pytest.mark.parametrize(
+    ("outputs", "message"),
+    [
+        (["alpha", "alpah"], r"^outputs: unknown output 'alpah'; the outputs are speed, alpha, beta, "),
+        (["alpha", "q", "alpha"], r"^outputs: 'alpha' given more than once$"),
+        ("alpha", r"^outputs: expected a sequence of output names, got the string 'alpha'$"),
+    ],
+    ids=["unknown", "repeated", "string"],
+)
+def test_a_bad_output_selection_is_a_one_line_error(trimmed, outputs, message):
+    system, tp = trimmed
+    with pytest.raises(ModelError, match=message) as error:
+        simulate(system, tp, 0.1, outputs=outputs)
+    assert "\n" not in str(error.value)
