@@ -156,7 +156,10 @@ def test_an_output_selection_keeps_those_outputs_in_that_order(trimmed, compiled
 @pytest.mark.parametrize(
     ("outputs", "message"),
     [
-        (["alpha", "alpah"], r"^outputs: unknown output 'alpah'; the outputs are speed, alpha, beta, "),
+        (
+            ["alpha", "alpah"],
+            r"^outputs: unknown output 'alpah'; the outputs are speed, alpha, beta, ",
+        ),
         (["alpha", "q", "alpha"], r"^outputs: 'alpha' given more than once$"),
         ("alpha", r"^outputs: expected a sequence of output names, got the string 'alpha'$"),
     ],
