@@ -35,3 +35,17 @@ def test_a_step_within_the_limit_is_not_warned(geri, recwarn):
     system, point = geri
     simulate(system, point, 0.05, method=RK4(0.005))
     assert not [w for w in recwarn if issubclass(w.category, StepSizeWarning)]
+
+
+@pytest.mark.filterwarnings("ignore:invalid value encountered:RuntimeWarning")  # Euler angles
+def test_a_stopped_run_keeps_only_the_chosen_outputs(geri):
+    """The history kept by a compiled run that blew up has the outputs asked for."""
+    system, point = geri
+    fastest = max(m.frequency for m in system.aircraft.elastic.modes)
+    method = RK4(1.5 * RK4_STABILITY / fastest, compiled=True)
+    with pytest.warns(StepSizeWarning), pytest.raises(SimulationError) as stopped:
+        simulate(system, point, 60.0, method=method, outputs=["q", "nz"])
+    kept = stopped.value.history
+    assert kept.output_names.names == ("q", "nz")
+    assert kept.outputs.shape == (kept.times.size, 1, 2)
+    assert np.all(np.isfinite(kept.outputs))
