@@ -924,13 +924,16 @@ def _sample_outputs(
     ``first ...`` of ``sample`` [k, n_c] (one time sample). With ``every`` (``columns`` is
     0 ... n_y − 1) one lane writes them there directly (its row, transposed, is a [n_y, 1]
     view); otherwise they pass through ``y`` [n_y, lanes]."""
-    if _WIDTH == 1 and every:
-        _outputs_lanes(p, x, out, work, sample[first : first + 1].T)
-    else:
-        _outputs_lanes(p, x, out, work, y)
-        for j in range(_WIDTH):
-            for i in range(columns.size):
-                sample[first + j, i] = y[columns[i], j]
+    # _WIDTH is a compile-time constant: numba drops this branch from builds of several lanes
+    # (so they do not compile the outputs for a [n_y, 1] view), which it cannot with ``and``
+    if _WIDTH == 1:  # noqa: SIM102
+        if every:
+            _outputs_lanes(p, x, out, work, sample[first : first + 1].T)
+            return
+    _outputs_lanes(p, x, out, work, y)
+    for j in range(_WIDTH):
+        for i in range(columns.size):
+            sample[first + j, i] = y[columns[i], j]
 
 
 @_kernel
