@@ -67,6 +67,8 @@ LANES = 16
 _WIDTH = 1  # lanes of the kernels, a compile-time constant of each build (_compiled)
 _KERNELS: list[Callable[..., Any]] = []
 _prange = range  # numba.prange in the namespace of the compiled kernels
+_ALLOCATING = frozenset({"_derivative_batch", "_rk4_batch"})
+"""The kernels that allocate arrays (numba's runtime; see :func:`_compiled`)."""
 
 
 class CompiledParameters(NamedTuple):
@@ -89,6 +91,7 @@ class CompiledParameters(NamedTuple):
     stability_axes: bool
     moment_arm: FloatArray  # [3] [m]
     matrix: FloatArray  # [6 + n_active, n_features]
+    matrix_t: FloatArray  # [n_features, 6 + n_active]: matrix transposed (C order)
     n_controls: int
     engine_position: FloatArray  # [n_e, 3] [m]
     engine_direction: FloatArray  # [n_e, 3]
@@ -112,8 +115,8 @@ class CompiledParameters(NamedTuple):
     table_values: FloatArray
     station_position: FloatArray  # [n_s, 3] relative to the c.g. [m]
     station_shapes: FloatArray  # [n_s, n_active, 6] [m, rad]
-    station_modal: FloatArray  # [n_s * 6, n_active]: station_shapes[s, a, k] at row 6 s + k
-    station_dynamic: FloatArray  # [n_s * 3, n_dynamic]: station_shapes[s, dynamic[i], k], k < 3
+    station_modal: FloatArray  # [n_active, n_s * 6]: station_shapes[s, a, k] at column 6 s + k
+    station_dynamic: FloatArray  # [n_dynamic, n_s * 3]: station_shapes[s, dynamic[i], k], k < 3
 
 
 def compiled_parameters(p: Parameters) -> CompiledParameters:
@@ -181,6 +184,7 @@ def compiled_parameters(p: Parameters) -> CompiledParameters:
         stability_axes=bool(p.stability_axes),
         moment_arm=floats(p.moment_arm, (3,)),
         matrix=floats(p.matrix),
+        matrix_t=floats(np.transpose(p.matrix)),
         n_controls=int(p.n_controls),
         engine_position=floats(p.engine_position, (-1, 3)),
         engine_direction=floats(p.engine_direction, (-1, 3)),
@@ -204,9 +208,9 @@ def compiled_parameters(p: Parameters) -> CompiledParameters:
         table_values=np.concatenate(values) if values else np.zeros(0),
         station_position=floats(p.station_position, (-1, 3)),
         station_shapes=shapes,
-        station_modal=floats(shapes.transpose(0, 2, 1), (6 * n_stations, p.n_active)),
+        station_modal=floats(shapes.transpose(1, 0, 2), (p.n_active, 6 * n_stations)),
         station_dynamic=floats(
-            shapes[:, p.dynamic, :3].transpose(0, 2, 1), (3 * n_stations, len(p.dynamic))
+            shapes[:, p.dynamic, :3].transpose(1, 0, 2), (len(p.dynamic), 3 * n_stations)
         ),
     )
 
@@ -247,9 +251,19 @@ def _compiled(width: int = 1) -> types.SimpleNamespace:
         )
         # one on-disk cache entry per width (numba keys its cache by the qualified name)
         rebuilt.__qualname__ = function.__qualname__ + ("" if width == 1 else f"_{width}_lanes")
-        parallel = function.__name__ == "_rk4_batch"
+        # without numba's runtime (no reference counts) unless the kernel allocates or, in a
+        # build of several lanes, calls dgemm (_product): a call otherwise increments and
+        # decrements, atomically, the count of every array it is passed (some 30 in
+        # CompiledParameters), which cost as much as the derivative's arithmetic; numba's own
+        # allocation-free helpers are compiled so too (its private option ``_nrt``)
+        runtime: dict[str, Any] = {
+            "_nrt": function.__name__ in _ALLOCATING or (width > 1 and function is _product)
+        }
         namespace[function.__name__] = numba.njit(
-            cache=True, error_model="numpy", parallel=parallel
+            cache=True,
+            error_model="numpy",
+            parallel=function.__name__ == "_rk4_batch",
+            **runtime,
         )(rebuilt)
     kernels = {f.__name__: namespace[f.__name__] for f in _KERNELS}
     # one block needs no thread pool: waking its threads costs milliseconds on a loaded machine
@@ -437,7 +451,7 @@ def _workspace_sizes(p: CompiledParameters) -> tuple[int, int, int]:
     """Rows of the lane workspace and lengths of the float and int scratch of one lane."""
     n_rows, n_features = p.matrix.shape
     n_qs = p.quasi_static.size
-    n_stations = p.station_modal.shape[0] // 6
+    n_stations = p.station_position.shape[0]
     n_work = _W_SIZED + n_features + 3 * n_rows + 3 * n_qs + 15 * n_stations
     return n_work, n_qs * n_qs + n_rows + n_qs + 3, n_qs + p.table_variable.shape[1]
 
@@ -463,20 +477,28 @@ def _lane_blocks(p: CompiledParameters) -> tuple[int, int, int, int, int, int, i
 
 
 @_kernel
-def _product(a: FloatArray, b: FloatArray, c: FloatArray) -> None:
-    """``c = a @ b`` for ``a`` [m, n], ``b`` [n, lanes]; sums in a register for one lane,
-    dgemm for more (LLVM leaves such loop nests scalar over lanes: it cannot prove that
-    ``b`` and ``c`` do not overlap)."""
+def _product(a_t: FloatArray, b: FloatArray, b0: int, c: FloatArray, c0: int) -> None:
+    """Rows ``c0 ... c0 + m`` of ``c`` [., lanes] = ``a_t.T`` [m, n] times rows ``b0 ... b0 + n``
+    of ``b`` [., lanes], for ``a_t`` [n, m] (the matrix transposed).
+
+    One lane: the sum of each row in the order of ``f`` (as a scalar loop), accumulated for all
+    rows at once with the rows innermost, so that the loop over rows vectorizes; no array views
+    (each costs two atomic reference-count updates). Several lanes: dgemm (LLVM leaves the
+    loop nest scalar over lanes: it cannot prove that ``b`` and ``c`` do not overlap).
+    """
+    n, m = a_t.shape
     if _WIDTH == 1:
-        for r in range(a.shape[0]):
-            total = 0.0
-            for f in range(a.shape[1]):
-                total += a[r, f] * b[f, 0]
-            c[r, 0] = total
-    elif a.shape[0] and a.shape[1]:
-        np.dot(a, b, c)
+        first = np.uint64(c0)  # unsigned rows: no negative-index wrap, so the loop vectorizes
+        for r in range(m):
+            c[first + np.uint64(r), 0] = 0.0
+        for f in range(n):
+            factor = b[b0 + f, 0]
+            for r in range(m):
+                c[first + np.uint64(r), 0] += a_t[f, r] * factor
+    elif m and n:
+        np.dot(a_t.T, b[b0 : b0 + n], c[c0 : c0 + m])
     else:
-        c[:, :] = 0.0
+        c[c0 : c0 + m] = 0.0
 
 
 @_kernel
@@ -554,8 +576,6 @@ def _derivative_lanes(
     eta_dot0 = eta0 + n_active
     lanes = _WIDTH
     fe, ro, ra, rb, _, _, _ = _lane_blocks(p)
-    query = scratch[scratch.size - 3 :]
-    cell = iscratch[n_qs:]
     wind = p.wind_e
     gust = n_c + n_e
 
@@ -647,8 +667,10 @@ def _derivative_lanes(
         for j in range(lanes):
             work[fe + eta0 + m, j] = x[N_RIGID + i, j]
             work[fe + eta_dot0 + m, j] = x[N_RIGID + n_d + i, j] / work[_W_SPEED, j]
-    _product(p.matrix, work[fe : fe + n_features], work[ro : ro + n_rows])
+    _product(p.matrix_t, work, fe, work, ro)
     if p.table_row.size:
+        query = scratch[scratch.size - 3 :]
+        cell = iscratch[n_qs:]
         for j in range(lanes):
             query[0], query[1], query[2] = work[_W_ALPHA, j], work[_W_BETA, j], work[_W_MACH, j]
             for t in range(p.table_row.size):
@@ -835,46 +857,20 @@ def _outputs_lanes(
     modal = eq + 3 * n_qs  # workspace rows: shapes times η, shapes times η̇, shapes times η̈
     rates = modal + 6 * n_stations
     accelerations = rates + 6 * n_stations
-    eta_rows = y[_N_CG_OUTPUTS : _N_CG_OUTPUTS + n_active]
-    eta_dot_rows = y[_N_CG_OUTPUTS + n_active : _N_CG_OUTPUTS + 2 * n_active]
-    eta_ddot_rows = out[N_RIGID + n_d : N_RIGID + 2 * n_d]
-    if lanes > 1:
-        _product(p.station_modal, eta_rows, work[modal:rates])
-        _product(p.station_modal, eta_dot_rows, work[rates:accelerations])
-        _product(
-            p.station_dynamic, eta_ddot_rows, work[accelerations : accelerations + 3 * n_stations]
-        )
+    _product(p.station_modal, y, _N_CG_OUTPUTS, work, modal)
+    _product(p.station_modal, y, _N_CG_OUTPUTS + n_active, work, rates)
+    _product(p.station_dynamic, out, N_RIGID + n_d, work, accelerations)
     for s in range(n_stations):
         base = _N_CG_OUTPUTS + 2 * n_active + _N_STATION_OUTPUTS * s
-        if lanes == 1:
-            for k in range(12):
-                source = _N_CG_OUTPUTS if k < 6 else _N_CG_OUTPUTS + n_active
-                row = k if k < 9 else k + 6
-                total = 0.0
-                for a in range(n_active):
-                    total += p.station_modal[6 * s + k % 6, a] * y[source + a, 0]
-                y[base + row, 0] = total
-            for k in range(3):
-                total = 0.0
-                for i in range(n_d):
-                    total += p.station_dynamic[3 * s + k, i] * out[N_RIGID + n_d + i, 0]
-                y[base + 9 + k, 0] = total
-        else:
-            for k in range(6):
-                for j in range(lanes):
-                    y[base + k, j] = work[modal + 6 * s + k, j]  # displacement, rotation
-            for k in range(3):
-                for j in range(lanes):
-                    y[base + 6 + k, j] = work[rates + 6 * s + k, j]  # deformation rate
-                    y[base + 9 + k, j] = work[accelerations + 3 * s + k, j]  # elastic accel.
-                    y[base + 15 + k, j] = work[rates + 6 * s + 3 + k, j]  # rotation rate
+        shape, rate, elastic = modal + 6 * s, rates + 6 * s, accelerations + 3 * s
         px, py, pz = p.station_position[s, 0], p.station_position[s, 1], p.station_position[s, 2]
-        for j in range(lanes):
+        for j in range(lanes):  # one pass: the products are read once, each output stored once
             vx, vy, vz = x[0, j], x[1, j], x[2, j]
             wx, wy, wz = x[3, j], x[4, j], x[5, j]
             dwx, dwy, dwz = out[3, j], out[4, j], out[5, j]
-            rx, ry, rz = px + y[base + 0, j], py + y[base + 1, j], pz + y[base + 2, j]
-            sx, sy, sz = y[base + 6, j], y[base + 7, j], y[base + 8, j]
+            dx, dy, dz = work[shape + 0, j], work[shape + 1, j], work[shape + 2, j]
+            rx, ry, rz = px + dx, py + dy, pz + dz
+            sx, sy, sz = work[rate + 0, j], work[rate + 1, j], work[rate + 2, j]
             # ω × (ω × r)
             cx, cy, cz = wy * rz - wz * ry, wz * rx - wx * rz, wx * ry - wy * rx
             ax = (
@@ -882,29 +878,62 @@ def _outputs_lanes(
                 + (dwy * rz - dwz * ry)
                 + (wy * cz - wz * cy)
                 + 2 * (wy * sz - wz * sy)
-                + y[base + 9, j]
+                + work[elastic + 0, j]
             )
             ay = (
                 (out[1, j] + (wz * vx - wx * vz))
                 + (dwz * rx - dwx * rz)
                 + (wz * cx - wx * cz)
                 + 2 * (wz * sx - wx * sz)
-                + y[base + 10, j]
+                + work[elastic + 1, j]
             )
             az = (
                 (out[2, j] + (wx * vy - wy * vx))
                 + (dwx * ry - dwy * rx)
                 + (wx * cy - wy * cx)
                 + 2 * (wx * sy - wy * sx)
-                + y[base + 11, j]
+                + work[elastic + 2, j]
             )
-            y[base + 9, j], y[base + 10, j], y[base + 11, j] = ax, ay, az
-            y[base + 12, j] = (ax - G0 * work[_W_C + 6, j]) / G0
+            y[base + 0, j], y[base + 1, j], y[base + 2, j] = dx, dy, dz  # displacement
+            y[base + 3, j] = work[shape + 3, j]  # rotation
+            y[base + 4, j] = work[shape + 4, j]
+            y[base + 5, j] = work[shape + 5, j]
+            y[base + 6, j], y[base + 7, j], y[base + 8, j] = sx, sy, sz  # deformation rate
+            y[base + 9, j], y[base + 10, j], y[base + 11, j] = ax, ay, az  # inertial accel.
+            y[base + 12, j] = (ax - G0 * work[_W_C + 6, j]) / G0  # load factor
             y[base + 13, j] = (ay - G0 * work[_W_C + 7, j]) / G0
             y[base + 14, j] = (az - G0 * work[_W_C + 8, j]) / G0 * -1.0
-            y[base + 15, j] = wx + y[base + 15, j]
-            y[base + 16, j] = wy + y[base + 16, j]
-            y[base + 17, j] = wz + y[base + 17, j]
+            y[base + 15, j] = wx + work[rate + 3, j]  # local rates
+            y[base + 16, j] = wy + work[rate + 4, j]
+            y[base + 17, j] = wz + work[rate + 5, j]
+
+
+@_kernel
+def _sample_outputs(
+    p: CompiledParameters,
+    x: FloatArray,
+    out: FloatArray,
+    work: FloatArray,
+    y: FloatArray,
+    sample: FloatArray,
+    first: int,
+    columns: IntArray,
+    every: bool,
+) -> None:
+    """:func:`_outputs_lanes` of the lanes ``x``: outputs ``columns`` [n_c] into rows
+    ``first ...`` of ``sample`` [k, n_c] (one time sample). With ``every`` (``columns`` is
+    0 ... n_y − 1) one lane writes them there directly (its row, transposed, is a [n_y, 1]
+    view); otherwise they pass through ``y`` [n_y, lanes]."""
+    # _WIDTH is a compile-time constant: numba drops this branch from builds of several lanes
+    # (so they do not compile the outputs for a [n_y, 1] view), which it cannot with ``and``
+    if _WIDTH == 1:  # noqa: SIM102
+        if every:
+            _outputs_lanes(p, x, out, work, sample[first : first + 1].T)
+            return
+    _outputs_lanes(p, x, out, work, y)
+    for j in range(_WIDTH):
+        for i in range(columns.size):
+            sample[first + j, i] = y[columns[i], j]
 
 
 @_kernel
@@ -940,6 +969,7 @@ def _rk4_batch(
     commands: FloatArray,
     states: FloatArray,
     outputs: FloatArray,
+    columns: IntArray,
     failed: IntArray,
     failed_time: FloatArray,
     failed_state: FloatArray,
@@ -949,19 +979,23 @@ def _rk4_batch(
     interpolated linearly to the stage times (mid-step mean, end-of-step sample).
 
     Runs are integrated in blocks of the width (``k`` a multiple of it), the run axis
-    innermost (:func:`_derivative_lanes`); blocks run in parallel. ``states`` [n_t, k, n_x] receives
-    the trajectories and, unless it is empty, ``outputs`` [n_t, k, n_y] the outputs at every
-    sample (:func:`_outputs_lanes`, from the first stage of each step: the state and input of
-    the sample). A run whose stage state leaves the envelope stops (its later states NaN):
-    ``failed[j]`` [k] receives its envelope status (INSIDE for a run that completed),
-    ``failed_time[j]`` and ``failed_state[j]`` [k, n_x] the stage time and state. The
-    arithmetic is that of :func:`flexflight.core.integrators.rk4_step`.
+    innermost (:func:`_derivative_lanes`); blocks run in parallel. ``states`` [n_t, k, n_x]
+    receives the trajectories and, unless it is empty, ``outputs`` [n_t, k, n_c] the outputs
+    ``columns`` [n_c] (indices into the n_y of :func:`_outputs_lanes`) at every sample (from
+    the first stage of each step: the state and input of the sample). A run whose stage
+    state leaves the envelope stops (its later states NaN): ``failed[j]`` [k] receives its
+    envelope status (INSIDE for a run that completed), ``failed_time[j]`` and
+    ``failed_state[j]`` [k, n_x] the stage time and state. The arithmetic is that of
+    :func:`flexflight.core.integrators.rk4_step`.
     """
     n_t = times.size
     n_runs, n_x = x0.shape
     n_u = commands.shape[2]
-    n_y = outputs.shape[2]
+    n_y = _output_count(p)
     with_outputs = outputs.shape[0] > 0
+    every = columns.size == n_y  # all outputs, in their order
+    for i in range(columns.size):
+        every = every and columns[i] == i
     n_work, n_scratch, n_iscratch = _workspace_sizes(p)
     m = _WIDTH
     for block in _prange(n_runs // m):
@@ -989,10 +1023,7 @@ def _rk4_batch(
             if n == n_t - 1:  # the last sample: its outputs only
                 if with_outputs:
                     _derivative_lanes(p, x, u_start, slopes[0], work, scratch, iscratch, status)
-                    _outputs_lanes(p, x, slopes[0], work, y)
-                    for j in range(m):
-                        for i in range(n_y):
-                            outputs[n, first + j, i] = y[i, j]
+                    _sample_outputs(p, x, slopes[0], work, y, outputs[n], first, columns, every)
                 break
             dt = times[n + 1] - times[n]
             half = dt / 2
@@ -1012,10 +1043,7 @@ def _rk4_batch(
                 u_stage = u_start if s == 0 else (u_mid if s < 3 else u_end)
                 _derivative_lanes(p, stage, u_stage, slopes[s], work, scratch, iscratch, status)
                 if s == 0 and with_outputs:
-                    _outputs_lanes(p, stage, slopes[0], work, y)
-                    for j in range(m):
-                        for i in range(n_y):
-                            outputs[n, first + j, i] = y[i, j]
+                    _sample_outputs(p, stage, slopes[0], work, y, outputs[n], first, columns, every)
                 for j in range(m):
                     if status[j] != INSIDE and failed[first + j] == INSIDE:
                         failed[first + j] = status[j]
@@ -1145,7 +1173,7 @@ def rk4_compiled(
         If a run leaves the standard atmosphere's altitude range or its airspeed
         falls near zero; the message names the first such run, the time and the state.
     """
-    states, _ = _integrate(p, times, x0, commands, linear_inputs, False, out, None)
+    states, _ = _integrate(p, times, x0, commands, linear_inputs, None, out, None)
     return states
 
 
@@ -1157,17 +1185,20 @@ def rk4_outputs_compiled(
     linear_inputs: bool = False,
     *,
     out: tuple[FloatArray, FloatArray] | None = None,
+    columns: object = None,
 ) -> tuple[FloatArray, FloatArray]:
     """:func:`rk4_compiled` that also evaluates the outputs at every sample in the step loop.
 
-    ``out``, when given, holds C-contiguous float64 arrays [n_t, k, n_x] and [n_t, k, n_y]
+    ``columns``, when given, are the indices [n_c] (into the n_y outputs, in the order of
+    ``System.outputs``) of the outputs to store, in that order; None stores all of them.
+    ``out``, when given, holds C-contiguous float64 arrays [n_t, k, n_x] and [n_t, k, n_c]
     to integrate into (returned) instead of new ones.
 
     Returns
     -------
     tuple[FloatArray, FloatArray]
-        States [n_t, k, n_x] and outputs [n_t, k, n_y], the latter equal to
-        ``System.output(0.0, states, commands)`` to round-off (same order and units).
+        States [n_t, k, n_x] and outputs [n_t, k, n_c], the latter equal to
+        ``System.output(0.0, states, commands)[..., columns]`` to round-off (same units).
         The outputs of a sample are read from the first RK4 stage of its step (the
         sample's own state and input), so they cost about one output evaluation and
         no extra derivative, except at the last sample.
@@ -1175,19 +1206,42 @@ def rk4_outputs_compiled(
     Raises
     ------
     ModelError, FlightEnvelopeError
-        As :func:`rk4_compiled`.
+        As :func:`rk4_compiled`, or for columns that are not distinct output indices.
     """
     states, outputs = (None, None) if out is None else out
-    return _integrate(p, times, x0, commands, linear_inputs, True, states, outputs)
+    return _integrate(p, times, x0, commands, linear_inputs, _columns(p, columns), states, outputs)
+
+
+def _columns(p: CompiledParameters, columns: object) -> IntArray:
+    """``columns`` checked to be distinct indices of the outputs (int64 [n_c]); all if None."""
+    n_y = output_count(p)
+    if columns is None:
+        return np.arange(n_y, dtype=np.int64)
+    array = np.asarray(columns)
+    if (
+        array.ndim != 1
+        or (array.size and array.dtype.kind not in "iu")
+        or np.any((array < 0) | (array >= n_y))
+        or np.unique(array).size != array.size
+    ):
+        raise ModelError(
+            f"columns: expected distinct indices of the {n_y} outputs (0 to {n_y - 1}), "
+            f"got {array.tolist()}"
+        )
+    return np.ascontiguousarray(array, dtype=np.int64)
 
 
 def output_count(p: CompiledParameters) -> int:
     """Length of the output vector of :func:`rk4_outputs_compiled` [-]."""
-    return (
-        _N_CG_OUTPUTS
-        + 2 * int(p.omega.size)
-        + _N_STATION_OUTPUTS * int(p.station_position.shape[0])
-    )
+    return _output_count(p)
+
+
+@_kernel
+def _output_count(p: CompiledParameters) -> int:
+    """Length of the output vector [-]: :data:`_N_CG_OUTPUTS`, η and η̇, the stations'."""
+    n_stations: int = p.station_position.shape[0]
+    n_active: int = p.omega.size
+    return _N_CG_OUTPUTS + 2 * n_active + _N_STATION_OUTPUTS * n_stations
 
 
 def _integrate(
@@ -1196,12 +1250,12 @@ def _integrate(
     x0: object,
     commands: object,
     linear_inputs: bool,
-    with_outputs: bool,
+    columns: IntArray | None,
     states_out: FloatArray | None,
     outputs_out: FloatArray | None,
 ) -> tuple[FloatArray, FloatArray]:
-    """States [n_t, k, n_x] and outputs [n_t, k, n_y] (empty [0, k, 0] without outputs), into
-    ``states_out`` and ``outputs_out`` when given."""
+    """States [n_t, k, n_x] and the outputs ``columns`` [n_t, k, n_c] (empty [0, k, 0] for
+    None), into ``states_out`` and ``outputs_out`` when given."""
     t = np.ascontiguousarray(times, dtype=np.float64)
     x_array, u_array = _checked(p, x0, commands)
     if t.ndim != 1 or x_array.ndim != 2 or u_array.shape[:2] != (t.size, x_array.shape[0]):
@@ -1212,10 +1266,13 @@ def _integrate(
     runs, n_x = x_array.shape
     states = _destination(states_out, (t.size, runs, n_x), "states")
     outputs = (
-        _destination(outputs_out, (t.size, runs, output_count(p)), "outputs")
-        if with_outputs
-        else np.empty((0, runs, 0))
+        np.empty((0, runs, 0))
+        if columns is None
+        else _destination(outputs_out, (t.size, runs, columns.size), "outputs")
     )
+    # no outputs asked for: none evaluated (the kernels take an empty [0, k, 0] array)
+    stored = outputs if outputs.shape[2] else np.empty((0, runs, 0))
+    columns = np.empty(0, dtype=np.int64) if columns is None else columns
     failed = np.empty(runs, dtype=np.int64)
     failed_time = np.empty(runs)
     failed_state = np.empty_like(x_array)
@@ -1225,7 +1282,7 @@ def _integrate(
             continue
         whole = part.stop - part.start == runs
         part_states = states if whole else np.empty((t.size, part.stop - part.start, n_x))
-        part_outputs = outputs if whole else np.empty_like(outputs[:, part])
+        part_outputs = stored if whole else np.empty_like(stored[:, part])
         kernels = _compiled(width)
         one_block = part.stop - part.start == width
         (kernels._rk4_serial if one_block else kernels._rk4_batch)(
@@ -1235,6 +1292,7 @@ def _integrate(
             u_array if whole else np.ascontiguousarray(u_array[:, part]),
             part_states,
             part_outputs,
+            columns,
             failed[part],
             failed_time[part],
             failed_state[part],
@@ -1242,7 +1300,7 @@ def _integrate(
         )
         if not whole:
             states[:, part] = part_states
-            outputs[:, part] = part_outputs
+            stored[:, part] = part_outputs
     bad = np.flatnonzero(failed != INSIDE)
     if bad.size:
         run = int(bad[0])
