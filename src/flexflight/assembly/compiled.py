@@ -67,7 +67,7 @@ LANES = 16
 _WIDTH = 1  # lanes of the kernels, a compile-time constant of each build (_compiled)
 _KERNELS: list[Callable[..., Any]] = []
 _prange = range  # numba.prange in the namespace of the compiled kernels
-_ALLOCATING = frozenset({"_derivative_batch", "_rk4_batch"})
+_ALLOCATING = frozenset({"_derivative_batch", "_outputs_batch", "_rk4_batch"})
 """The kernels that allocate arrays (numba's runtime; see :func:`_compiled`)."""
 
 
@@ -962,6 +962,38 @@ def _derivative_batch(
 
 
 @_kernel
+def _outputs_batch(
+    p: CompiledParameters, x: FloatArray, u: FloatArray, columns: IntArray, y: FloatArray
+) -> None:
+    """Outputs ``columns`` [n_c] of the states ``x`` [k, n_x] at ``u`` [k, n_u] into ``y``
+    [k, n_c], each row on its own (its derivative, then :func:`_outputs_lanes`), the rows as
+    the lanes (the lanes past the last row repeat it; their outputs are dropped)."""
+    count, n_x = x.shape
+    n_u = u.shape[1]
+    n_work, n_scratch, n_iscratch = _workspace_sizes(p)
+    work = np.empty((n_work, _WIDTH))
+    scratch = np.empty(n_scratch)
+    iscratch = np.empty(n_iscratch, dtype=np.int64)
+    lanes_x = np.empty((n_x, _WIDTH))
+    lanes_u = np.empty((n_u, _WIDTH))
+    lanes_out = np.empty((n_x, _WIDTH))
+    lanes_y = np.empty((_output_count(p), _WIDTH))
+    lanes_status = np.empty(_WIDTH, dtype=np.int64)
+    for first in range(0, count, _WIDTH):
+        for j in range(_WIDTH):
+            row = min(first + j, count - 1)
+            for i in range(n_x):
+                lanes_x[i, j] = x[row, i]
+            for i in range(n_u):
+                lanes_u[i, j] = u[row, i]
+        _derivative_lanes(p, lanes_x, lanes_u, lanes_out, work, scratch, iscratch, lanes_status)
+        _outputs_lanes(p, lanes_x, lanes_out, work, lanes_y)
+        for j in range(min(_WIDTH, count - first)):
+            for i in range(columns.size):
+                y[first + j, i] = lanes_y[columns[i], j]
+
+
+@_kernel
 def _rk4_batch(
     p: CompiledParameters,
     times: FloatArray,
@@ -1199,9 +1231,11 @@ def rk4_outputs_compiled(
     tuple[FloatArray, FloatArray]
         States [n_t, k, n_x] and outputs [n_t, k, n_c], the latter equal to
         ``System.output(0.0, states, commands)[..., columns]`` to round-off (same units).
-        The outputs of a sample are read from the first RK4 stage of its step (the
-        sample's own state and input), so they cost about one output evaluation and
-        no extra derivative, except at the last sample.
+        In blocks of :data:`LANES` runs the outputs of a sample are read from the first
+        RK4 stage of its step (the sample's own state and input): one output evaluation
+        and no extra derivative. Runs that fill no block (a single run) get them after
+        the integration instead, their samples as the lanes of the wide build: one more
+        derivative per sample, but SIMD code instead of one scalar lane.
 
     Raises
     ------
@@ -1285,19 +1319,25 @@ def _integrate(
         part_outputs = stored if whole else np.empty_like(stored[:, part])
         kernels = _compiled(width)
         one_block = part.stop - part.start == width
+        part_inputs = u_array if whole else np.ascontiguousarray(u_array[:, part])
+        # runs that fill no lane block: their samples, as lanes, after the integration
+        samples = part_states.shape[0] * part_states.shape[1]
+        afterwards = width == 1 and stored.shape[0] > 0 and samples >= _AFTERWARDS
         (kernels._rk4_serial if one_block else kernels._rk4_batch)(
             p,
             t,
             x_array[part],
-            u_array if whole else np.ascontiguousarray(u_array[:, part]),
+            part_inputs,
             part_states,
-            part_outputs,
+            np.empty((0, part_outputs.shape[1], 0)) if afterwards else part_outputs,
             columns,
             failed[part],
             failed_time[part],
             failed_state[part],
             bool(linear_inputs),
         )
+        if afterwards and np.all(failed[part] == INSIDE):
+            _sample_lanes(p, part_states, part_inputs, columns, part_outputs)
         if not whole:
             states[:, part] = part_states
             stored[:, part] = part_outputs
@@ -1307,6 +1347,30 @@ def _integrate(
         where = f"run {run} at t = {failed_time[run]:.9g} s"
         raise envelope_error(int(failed[run]), where, failed_state[run])
     return states, outputs
+
+
+_AFTERWARDS = 4 * LANES
+"""Samples (times runs) from which runs that fill no lane block get their outputs after the
+integration, :data:`LANES` samples at a time (:func:`_sample_lanes`), instead of one lane in
+the step loop (the step loop's outputs reuse its first stage, but one lane is scalar code)."""
+
+
+def _sample_lanes(
+    p: CompiledParameters, states: FloatArray, inputs: FloatArray, columns: IntArray, y: FloatArray
+) -> None:
+    """Outputs ``columns`` of every sample of ``states`` [n_t, k, n_x] at ``inputs``
+    [n_t, k, n_u] into ``y`` [n_t, k, n_c] (C-contiguous, as the three arrays are here),
+    the samples as the lanes of the wide build."""
+    count = states.shape[0] * states.shape[1]
+    rows = y.view()
+    rows.shape = (count, columns.size)  # a view (an error, never a copy, were y strided)
+    _compiled(LANES)._outputs_batch(
+        p,
+        states.reshape(count, states.shape[2]),
+        inputs.reshape(count, inputs.shape[2]),
+        columns,
+        rows,
+    )
 
 
 def _destination(array: FloatArray | None, shape: tuple[int, ...], name: str) -> FloatArray:

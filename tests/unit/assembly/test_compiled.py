@@ -241,23 +241,28 @@ def test_rk4_equals_numpy_rk4(name: str) -> None:
     np.testing.assert_allclose(got, expected, rtol=1e-10, atol=1e-10)
 
 
+@pytest.mark.parametrize(("runs", "samples"), [(17, 3), (4, 21)])
 @pytest.mark.parametrize("name", SYSTEMS)
-def test_outputs_equal_system_output(name: str) -> None:
-    """The outputs evaluated in the compiled step loop equal System.output (numpy) at the
-    states reached, 17 runs (a block of 16 SIMD lanes and a single run), every layer."""
+def test_outputs_equal_system_output(name: str, runs: int, samples: int) -> None:
+    """The compiled outputs equal System.output (numpy) at the states reached, every layer:
+    17 runs of 3 samples (a block of 16 SIMD lanes and a single run, outputs in the step
+    loop) and 4 runs of 21 samples (no block: the 84 samples as lanes after the
+    integration, the last block padded)."""
     system = SYSTEMS[name]
-    x, u = _random_states(system, 17, seed=len(name) + 1)
+    x, u = _random_states(system, runs, seed=len(name) + 1)
     x[3, 12] = 500.0  # not at the floor of the atmosphere, where a step may leave it
-    times = np.array([0.0, 0.002, 0.004])
+    times = 0.002 * np.arange(samples)
     commands = np.broadcast_to(u, (times.size, *u.shape))
     p = compiled.compiled_parameters(system.params)
     states, outputs = compiled.rk4_outputs_compiled(p, times, x, commands)
     np.testing.assert_allclose(states, rk4(system.rhs, times, x, commands), rtol=1e-12, atol=1e-12)
-    assert (
-        outputs.shape == (times.size, 17, len(system.outputs)) == (3, 17, compiled.output_count(p))
-    )
+    assert outputs.shape == (samples, runs, len(system.outputs))
+    assert outputs.shape[2] == compiled.output_count(p)
     expected = system.output(0.0, states, commands)
     np.testing.assert_allclose(outputs, expected, rtol=1e-12, atol=1e-12)
+    columns = [compiled.output_count(p) - 1, 0, 7]
+    _, chosen = compiled.rk4_outputs_compiled(p, times, x, commands, columns=columns)
+    np.testing.assert_allclose(chosen, expected[..., columns], rtol=1e-12, atol=1e-12)
 
 
 def test_output_columns_store_those_outputs_and_bad_columns_are_refused() -> None:
