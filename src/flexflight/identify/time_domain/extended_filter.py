@@ -9,6 +9,11 @@ Here, for :class:`~flexflight.identify.structures.aircraft_model.AircraftModel`:
 
 * f is the model's own step over one sample interval (its RK4 of the full state, with its
   substeps and input hold), g its outputs; the correction K ν is added in the Euler chart;
+  with ``AircraftModel(compiled=True)`` one call of the compiled RK4
+  (:func:`~flexflight.assembly.compiled.rk4_outputs_compiled`, one parameter set per
+  distinct θ row of the batch, built once per pass) gives g(x̂_k, u_k) and f(x̂_k, u_k) per
+  sample; otherwise the numpy RK4 is batched over the rows. The two share the input grid,
+  the gust interpolation and the correction loop and agree to round-off;
 * the process noise enters through system inputs that the records do not carry
   (``process_noise_inputs``, e.g. ``gust_u``, ``gust_w`` [m/s]), as ``σ_j w_{j,k}``, w white,
   unit variance, held over each sample; their expected value in the predictor is zero;
@@ -55,6 +60,11 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from flexflight.assembly.compiled import (
+    CompiledParameters,
+    compiled_parameters,
+    rk4_outputs_compiled,
+)
 from flexflight.assembly.system import System
 from flexflight.core.integrators import rk4_step
 from flexflight.core.turbulence import dryden_shaping_filter, turbulence_parameters
@@ -140,6 +150,17 @@ class GustShaping:
 
 
 @dataclass(frozen=True)
+class _Flight:
+    """The aircraft at one θ batch: the batched system (numpy kernel, outputs) and, for a
+    compiled model, the compiled parameters of each distinct θ row with the batch rows that
+    share it (rows that differ only in σ, x̂_0 or b run in one compiled call)."""
+
+    system: System
+    compiled: tuple[CompiledParameters, ...] | None
+    groups: tuple[NDArray[np.intp], ...] = ()
+
+
+@dataclass(frozen=True)
 class AircraftDynamics:
     """:class:`AircraftModel` as the filter's dynamics (``filter_error.FilterDynamics``).
 
@@ -182,10 +203,6 @@ class AircraftDynamics:
         )
         return transition, output, noise
 
-    def _system(self, theta: FloatArray) -> System:
-        system = self.model.system
-        return replace(system, params=system.params.with_matrix(self.model.matrix(theta)))
-
     def _start(self, initial: FloatArray) -> tuple[FloatArray, FloatArray]:
         """Chart states (b, n_c) at the start, trim plus the initial perturbations, and the
         forming-filter states (b, n_g)."""
@@ -198,8 +215,8 @@ class AircraftDynamics:
     def _inputs(
         self, record: ManeuverRecord, batch: int
     ) -> tuple[FloatArray, FloatArray | None, FloatArray]:
-        """System inputs at the RK4 grid (n_grid, b, n_u), at its midpoints (linear hold)
-        and at the samples (n_t, b, n_u)."""
+        """System inputs at the RK4 grid (n_grid, b, n_u), at its midpoints (linear hold;
+        None for the zero-order hold) and the sample times (n_t,) [s]."""
         model = self.model
         step = record.sample_interval / model.substeps
         starts = record.times[0] + step * np.arange((record.times.size - 1) * model.substeps)
@@ -209,78 +226,90 @@ class AircraftDynamics:
             if model.input_hold == "linear"
             else None
         )
-        return (
-            model.commands(grid, record, batch),
-            middle,
-            model.commands(record.times, record, batch),
-        )
+        return model.commands(grid, record, batch), middle, record.times
 
     def _noise_columns(self) -> list[int]:
         return [self.model.system.inputs.index(n) for n in self.noise_inputs]
 
-    def _step(
+    def _flight(self, theta: FloatArray) -> _Flight:
+        """The model at the θ batch (b, n_θ): its batched system and, with
+        ``model.compiled``, one compiled parameter set per distinct θ row."""
+        base = self.model.system
+        matrices = self.model.matrix(theta)
+        system = replace(base, params=base.params.with_matrix(matrices))
+        if not self.model.compiled:
+            return _Flight(system, None)
+        distinct, first, which = np.unique(theta, axis=0, return_index=True, return_inverse=True)
+        rows = tuple(compiled_parameters(base.params.with_matrix(matrices[i])) for i in first)
+        groups = tuple(np.flatnonzero(which.ravel() == g) for g in range(distinct.shape[0]))
+        return _Flight(system, rows, groups)
+
+    def _advance(
         self,
-        system: System,
+        flight: _Flight,
         chart: FloatArray,
         k: int,
-        grid: FloatArray,
-        middle: FloatArray | None,
-        times: FloatArray,
+        inputs: tuple[FloatArray, FloatArray | None, FloatArray],
         offset: FloatArray | None = None,
         gust: tuple[FloatArray, FloatArray] | None = None,
-    ) -> FloatArray:
-        """Chart states one sample interval after sample k (``offset`` added to every input;
-        ``gust`` the gust inputs (b, n_w) at samples k and k + 1, interpolated linearly).
+        step: bool = True,
+    ) -> tuple[FloatArray, FloatArray]:
+        """Fitted outputs (b, n_fit) at sample k and the chart states (b, n_c) one sample
+        interval later (``step`` False: the outputs only, the states returned unchanged).
 
-        The full state (quaternion attitude) is integrated by the model's numpy RK4, batched
-        over the rows, so that with K = 0 the predictor is :meth:`AircraftModel.simulate` to
-        round-off."""
-        substeps = self.model.substeps
-        dt = (times[1] - times[0]) / substeps
-        rows = slice(k * substeps, (k + 1) * substeps + 1)
-        grid = grid[rows] + (0.0 if offset is None else offset)
+        ``inputs`` are :meth:`_inputs`' grid, midpoints and sample times; ``offset`` is added
+        to every input; ``gust`` holds the gust inputs (b, n_w) at samples k and k + 1,
+        interpolated linearly over the substeps. The full state (quaternion attitude) is
+        integrated by the model's RK4: the numpy one batched over the rows, or the compiled
+        one per distinct θ (its outputs read at the step's first stage), so that with K = 0 the
+        predictor is :meth:`AircraftModel.simulate` to round-off."""
+        grid, middle, times = inputs
+        substeps = self.model.substeps if step else 0
+        first = k * self.model.substeps
+        u = grid[first : first + substeps + 1] + (0.0 if offset is None else offset)
         if middle is not None:
-            middle = middle[k * substeps : (k + 1) * substeps] + (0.0 if offset is None else offset)
+            middle = middle[first : first + substeps] + (0.0 if offset is None else offset)
         if gust is not None:
             now, ahead = gust
-            fraction = np.arange(substeps + 1) / substeps
+            fraction = np.arange(substeps + 1) / self.model.substeps
             columns = self._noise_columns()
-            grid[:, :, columns] += now + fraction[:, None, None] * (ahead - now)
+            u[:, :, columns] += now + fraction[:, None, None] * (ahead - now)
             if middle is not None:
-                half = (np.arange(substeps) + 0.5) / substeps
+                half = (np.arange(substeps) + 0.5) / self.model.substeps
                 middle[:, :, columns] += now + half[:, None, None] * (ahead - now)
+        system = flight.system
         state = system.state_from_chart(chart)
-        for j in range(substeps):
-            t = float(times[0] + (k * substeps + j) * dt)
-            if middle is None:
-                state = rk4_step(system.rhs, t, state, grid[j], dt)
-            else:
-                state = rk4_step(system.rhs, t, state, grid[j], dt, middle[j], grid[j + 1])
-        moved: FloatArray = system.chart_from_state(state)
-        return moved
+        dt = (times[1] - times[0]) / self.model.substeps
+        t = times[0] + dt * (first + np.arange(substeps + 1))
+        if flight.compiled is None:
+            seen = system.output(0.0, state, u[0])
+            for j in range(substeps):
+                if middle is None:
+                    state = rk4_step(system.rhs, float(t[j]), state, u[j], dt)
+                else:
+                    state = rk4_step(system.rhs, float(t[j]), state, u[j], dt, middle[j], u[j + 1])
+        else:
+            seen = np.empty((chart.shape[0], len(system.outputs)))
+            state = state.copy()
+            linear = self.model.input_hold == "linear"
+            for params, rows in zip(flight.compiled, flight.groups, strict=True):
+                states, outputs = rk4_outputs_compiled(
+                    params, t, state[rows], u[:, rows], linear_inputs=linear
+                )
+                seen[rows], state[rows] = outputs[0], states[-1]
+        moved: FloatArray = system.chart_from_state(state) if step else chart
+        fitted: FloatArray = seen[:, self._output_columns()]
+        return fitted, moved
 
-    def _observe(self, system: System, chart: FloatArray, u: FloatArray) -> FloatArray:
-        """Fitted outputs (b, n_fit) of chart states (b, n_c)."""
+    def _output_columns(self) -> list[int]:
         model = self.model
-        columns = [model.system.outputs.index(model.outputs[i]) for i in self.problem.model_fit]
-        y: FloatArray = system.output(0.0, system.state_from_chart(chart), u)[..., columns]
-        return y
-
-    def _gust_inputs(
-        self, u: FloatArray, gust_states: FloatArray, output: FloatArray
-    ) -> FloatArray:
-        """Sample inputs (b, n_u) with the gust inputs c·x_g added."""
-        if gust_states.shape[-1] == 0:
-            return u
-        shifted = u.copy()
-        shifted[:, self._noise_columns()] += gust_states @ output.T
-        return shifted
+        return [model.system.outputs.index(model.outputs[i]) for i in self.problem.model_fit]
 
     def linearization(self, m: int, theta: FloatArray, initial: FloatArray) -> NoiseLinearization:
         record = self.problem.records[m]
         batch = theta.shape[0]
-        system = self._system(theta)
-        grid, middle, samples = self._inputs(record, batch)
+        flight = self._flight(theta)
+        inputs = self._inputs(record, batch)
         chart, gust_states = self._start(initial)
         transition, output, gust_noise = self._shaping(m)
         n_g = transition.shape[0]
@@ -288,14 +317,13 @@ class AircraftDynamics:
         n_a = len(filtered)
         n_fit = len(self.problem.model_fit)
         noise = self._noise_columns()
-        n_u = grid.shape[-1]
+        n_u = inputs[0].shape[-1]
 
         def advance(
             chart_: FloatArray, xg: FloatArray, offset: FloatArray | None = None
         ) -> tuple[FloatArray, FloatArray]:
             gust = None if n_g == 0 else (xg @ output.T, xg @ transition.T @ output.T)
-            moved = self._step(system, chart_, 0, grid, middle, record.times, offset, gust)
-            seen = self._observe(system, chart_, self._gust_inputs(samples[0], xg, output))
+            seen, moved = self._advance(flight, chart_, 0, inputs, offset, gust)
             return moved[:, filtered], seen
 
         phi = np.zeros((batch, n_a + n_g, n_a + n_g))
@@ -329,8 +357,6 @@ class AircraftDynamics:
                 moved_a, seen_a = advance(chart, gust_states, offset)
                 moved_b, seen_b = advance(chart, gust_states, -offset)
                 gamma[:, :, j] = (moved_a - moved_b) / (2.0 * DIFFERENCE_STEP)
-                seen_a = self._observe(system, chart, samples[0] + offset)
-                seen_b = self._observe(system, chart, samples[0] - offset)
                 d[:, :, j] = (seen_a - seen_b) / (2.0 * DIFFERENCE_STEP)
         return NoiseLinearization(phi, gamma, c, d)
 
@@ -345,24 +371,25 @@ class AircraftDynamics:
         gains = design(self.linearization(m, theta, initial))
         record = self.problem.records[m]
         batch = theta.shape[0]
-        system = self._system(theta)
-        grid, middle, samples = self._inputs(record, batch)
+        flight = self._flight(theta)
+        inputs = self._inputs(record, batch)
         z = record.outputs[:, self.problem.fit_columns[m]]
         filtered = list(self.filter_states)
         n_a = len(filtered)
         chart, gust_states = self._start(initial)
         transition, output, _ = self._shaping(m)
         n_g = transition.shape[0]
-        innovations = np.empty((batch, record.times.size, z.shape[1]))
+        n_t = record.times.size
+        innovations = np.empty((batch, n_t, z.shape[1]))
         with np.errstate(over="ignore", invalid="ignore"):  # a diverging trial is rejected
-            for k in range(record.times.size):
-                u = self._gust_inputs(samples[k], gust_states, output)
-                innovations[:, k] = z[k] - self._observe(system, chart, u) - bias
-                if k + 1 < record.times.size:
-                    ahead = gust_states @ transition.T
-                    gust = None if n_g == 0 else (gust_states @ output.T, ahead @ output.T)
-                    chart = self._step(system, chart, k, grid, middle, record.times, None, gust)
+            for k in range(n_t):
+                ahead = gust_states @ transition.T
+                gust = None if n_g == 0 else (gust_states @ output.T, ahead @ output.T)
+                seen, moved = self._advance(flight, chart, k, inputs, None, gust, k + 1 < n_t)
+                innovations[:, k] = z[k] - seen - bias
+                if k + 1 < n_t:
                     correction = np.einsum("biy,by->bi", gains, innovations[:, k])
+                    chart = moved
                     chart[:, filtered] += correction[:, :n_a]
                     gust_states = ahead + correction[:, n_a:]
         return innovations
