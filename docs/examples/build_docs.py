@@ -57,6 +57,8 @@ SCRIPTS = (
     ("regional_jet_gust_lags.py", []),
     # issue 16 item 5: nonlinear filter error, plotted from its saved fit (the fit: --fit)
     ("nonlinear_filter_error_figures.py", []),
+    # issue 16 item 5 (fecompiled): its Monte Carlo, plotted from the saved fits (--fit N)
+    ("nonlinear_filter_error_montecarlo.py", []),
 )
 
 

@@ -50,9 +50,16 @@ TURBULENCE_SEED = 100
 
 
 def record(
-    truth: System, point: TrimPoint, name: str, command: FloatArray, seed: int, gusts: bool
+    truth: System,
+    point: TrimPoint,
+    name: str,
+    command: FloatArray,
+    seed: int,
+    gusts: bool,
+    turbulence_seed: int,
 ) -> ManeuverRecord:
-    """Truth response to a command through the actuator, sampled with sensor noise."""
+    """Truth response to a command through the actuator, sampled with sensor noise (seed
+    ``seed``); the turbulence draws from ``turbulence_seed``."""
     times = np.arange(0.0, DURATION + FINE / 2, FINE)
     decay = np.exp(-FINE / ACTUATOR_LAG)
     position = lfilter([1 - decay], [1, -decay], command)
@@ -61,7 +68,7 @@ def record(
         # The atmosphere draws from a stream of its own: seeded with ``seed`` like the sensor
         # noise below, the u gust's driving noise was the sensor noise itself (the same normal
         # numbers), a process-measurement noise correlation no real flight has.
-        gust = turbulence(times, SPEED, ALTITUDE, "light", seed=TURBULENCE_SEED + seed)
+        gust = turbulence(times, SPEED, ALTITUDE, "light", seed=turbulence_seed)
         inputs |= {k: gust[k] for k in ("gust_u", "gust_w")}
     history = simulate(truth, point, DURATION, inputs, method=RK4(FINE), limits=False)
     kept = np.arange(0, times.size, round(SAMPLE / FINE))
@@ -70,12 +77,24 @@ def record(
     return ManeuverRecord(name, times[kept], position[kept, None], outputs, ("elevator",), OUTPUTS)
 
 
-def campaign(truth: System, point: TrimPoint, gusts: bool) -> list[ManeuverRecord]:
-    """The 3-2-1-1 and the doublet."""
+def campaign(
+    truth: System,
+    point: TrimPoint,
+    gusts: bool,
+    seeds: tuple[tuple[int, int], tuple[int, int]] = (
+        (1, 1 + TURBULENCE_SEED),
+        (2, 2 + TURBULENCE_SEED),
+    ),
+) -> list[ManeuverRecord]:
+    """The 3-2-1-1 and the doublet; ``seeds`` are (sensor noise, turbulence) of each."""
     fine = np.arange(0.0, DURATION + FINE / 2, FINE)
+    commands = {
+        "3211": three_two_one_one(fine, AMPLITUDE, 1.0, 0.5),
+        "doublet": doublet(fine, -AMPLITUDE, 1.0, 1.0),
+    }
     return [
-        record(truth, point, "3211", three_two_one_one(fine, AMPLITUDE, 1.0, 0.5), 1, gusts),
-        record(truth, point, "doublet", doublet(fine, -AMPLITUDE, 1.0, 1.0), 2, gusts),
+        record(truth, point, name, command, noise, gusts, stream)
+        for (name, command), (noise, stream) in zip(commands.items(), seeds, strict=True)
     ]
 
 

@@ -3,8 +3,8 @@
 Run: ``OPENBLAS_NUM_THREADS=1 python docs/examples/nonlinear_filter_error_figures.py`` (a few
 seconds): it plots from ``docs/examples/data/nonlinear_filter_error_seed000.json`` and writes
 ``docs/figures/filter_error_buildup_estimates`` and ``filter_error_buildup_innovations``
-(PNG and SVG). The fits behind the JSON take 15-25 min on two loaded cores, so they are run
-on request: ``... nonlinear_filter_error_figures.py --fit`` flies the campaign of
+(PNG and SVG). The fits behind the JSON take about 75 s (compiled predictor, load 2), so
+they are run on request: ``... nonlinear_filter_error_figures.py --fit`` flies the campaign of
 ``mode_buildup_figures.py`` in light Dryden turbulence, fits the +qs mode1 model by output
 error and by filter error with the Dryden forming-filter states
 (``estimate_filter_error_nonlinear(gusts=GustShaping.dryden(V, h))``, started from the
@@ -78,13 +78,19 @@ def fit() -> dict[str, Any]:
         "case": "seed 000 campaign in light Dryden turbulence, +qs mode1 step",
         "parameters": list(PARAMETERS),
         "truth": [truth[n] for n in PARAMETERS],
-        "output_error": {"estimate": oe.estimate.tolist(), "cramer_rao": oe.cramer_rao.tolist()},
+        "output_error": {
+            "estimate": oe.estimate.tolist(),
+            "cramer_rao": oe.cramer_rao.tolist(),
+            "cramer_rao_corrected": oe.cramer_rao_corrected.tolist(),
+        },
         "filter_error": {
             "estimate": fe.estimate.tolist(),
             "cramer_rao": fe.cramer_rao.tolist(),
+            "cramer_rao_corrected": fe.cramer_rao_corrected.tolist(),
             "process_noise_inputs": list(fe.process_noise_inputs),
             "process_noise": fe.process_noise.tolist(),
             "process_noise_cramer_rao": fe.process_noise_cramer_rao.tolist(),
+            "process_noise_cramer_rao_corrected": fe.process_noise_cramer_rao_corrected.tolist(),
             "iterations": fe.iterations,
             "converged": fe.converged,
             "message": fe.message,

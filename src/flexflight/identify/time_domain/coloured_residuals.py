@@ -5,7 +5,8 @@ covariance of a least-squares or output-error estimate is
 
 ``Cov = M⁻¹ [ Σ_i Σ_j S_iᵀ W R̂_vv(i−j) W S_j ] M⁻¹``,  ``M = Σ_i S_iᵀ W S_i``
 
-(W = R⁻¹ for output error, W = I and S = X for regression). The double sum is evaluated as
+(W = R⁻¹ for output error, W = I and S = X for regression, W = B⁻¹ and S = ∂ν/∂θ, the
+innovation sensitivities, for filter error). The double sum is evaluated as
 ``Σ_a Σ_i (W S)_{i,a}ᵀ Z_{i,a}`` with ``Z_{i,a} = Σ_b Σ_k r_ab(k) (W S)_{i+k,b}``: one FFT
 convolution per output pair over the time axis, O(n_y² n_p N log N), not an O(N²) loop.
 
@@ -84,7 +85,8 @@ def coloured_information(
     residuals
         v, shape (N, n_y) [output units].
     weights
-        Diagonal of W (R⁻¹ for output error, ones for regression), shape (n_y,).
+        Diagonal of W (R⁻¹ for output error, ones for regression), shape (n_y,), or the
+        whole symmetric W (B⁻¹ for filter error), shape (n_y, n_y).
     lags
         Truncation lag L [samples]; None: :func:`automatic_lags`.
 
@@ -98,14 +100,14 @@ def coloured_information(
     v = np.asarray(residuals, dtype=float)
     w = np.asarray(weights, dtype=float)
     n, n_y, n_p = s.shape
-    if v.shape != (n, n_y) or w.shape != (n_y,):
+    if v.shape != (n, n_y) or w.shape not in ((n_y,), (n_y, n_y)):
         raise IdentificationError(
             f"coloured_information: sensitivities {s.shape}, residuals {v.shape} and weights "
-            f"{w.shape} must be (N, n_y, n_p), (N, n_y) and (n_y,)"
+            f"{w.shape} must be (N, n_y, n_p), (N, n_y) and (n_y,) or (n_y, n_y)"
         )
     lag = automatic_lags(v) if lags is None else min(int(lags), n - 1)
     r = residual_correlation(v, lag)
-    weighted = s * w[None, :, None]
+    weighted = s * w[None, :, None] if w.ndim == 1 else np.einsum("ab,nbp->nap", w, s)
     total = np.zeros((n_p, n_p))
     for a in range(n_y):
         z = np.zeros((n, n_p))

@@ -80,6 +80,7 @@ from flexflight.errors import IdentificationError
 from flexflight.identify.accuracy import information_accuracy
 from flexflight.identify.structures.linear_structure import LinearStructure
 from flexflight.identify.structures.parameterized_model import LinearStructureModel, ManeuverRecord
+from flexflight.identify.time_domain.coloured_residuals import coloured_information
 from flexflight.identify.time_domain.estimate import TimeDomainEstimate, accuracy_fields
 from flexflight.identify.time_domain.output_error import (
     STEPS,
@@ -165,9 +166,16 @@ class FilterErrorResult(TimeDomainEstimate):
     ----------
     process_noise_inputs
         Inputs that carry the disturbance, in the order of ``process_noise``.
-    process_noise, process_noise_cramer_rao
-        σ̂ (standard deviation of the sample-held disturbance, ≥ 0) and its CR bound
-        [input units], (n_w,).
+    cramer_rao_corrected
+        Bounds of θ corrected for coloured innovations (Morelli & Klein's sandwich with
+        W = B⁻¹, :meth:`_FilterObjective.information`) [parameter units], (n_θ,); +inf for
+        unidentifiable parameters, NaN for those in ``negative_corrected_variance``.
+        ``cramer_rao`` stays the conventional bound sqrt(diag F⁻¹).
+    process_noise, process_noise_cramer_rao, process_noise_cramer_rao_corrected
+        σ̂ (standard deviation of the sample-held disturbance, ≥ 0; with Dryden forming
+        filters the rms gust) and its conventional and corrected bounds [input units], (n_w,).
+    negative_corrected_variance
+        θ and σ names whose corrected variance came out negative (no corrected bound).
     measurement_noise
         R̂, diagonal [output units²], (n_fit, n_fit).
     constrained_outputs
@@ -180,9 +188,12 @@ class FilterErrorResult(TimeDomainEstimate):
 
     LABEL: ClassVar[str] = "filter error"
 
+    cramer_rao_corrected: FloatArray
     process_noise_inputs: tuple[str, ...]
     process_noise: FloatArray
     process_noise_cramer_rao: FloatArray
+    process_noise_cramer_rao_corrected: FloatArray
+    negative_corrected_variance: tuple[str, ...]
     measurement_noise: FloatArray
     constrained_outputs: tuple[str, ...]
     kalman_gain: Mapping[str, FloatArray]
@@ -205,10 +216,14 @@ class FilterErrorResult(TimeDomainEstimate):
                 name: {
                     "sigma": float(self.process_noise[j]),
                     "cramer_rao": float(self.process_noise_cramer_rao[j]),
+                    "cramer_rao_corrected": float(self.process_noise_cramer_rao_corrected[j]),
                 }
                 for j, name in enumerate(self.process_noise_inputs)
             },
-            "parameters": self.parameter_entries(),
+            "parameters": {
+                name: {**entry, "cramer_rao_corrected": float(self.cramer_rao_corrected[i])}
+                for i, (name, entry) in enumerate(self.parameter_entries().items())
+            },
             "maneuvers": {
                 name: {
                     "initial": dict(zip(self.initial_names, x0.tolist(), strict=True)),
@@ -425,9 +440,22 @@ class _FilterObjective:
             return float("inf")
 
     def linearize(self, p: FloatArray) -> tuple[FloatArray, FloatArray, float]:
+        information, gradient, cost, _ = self.information(p, coloured=False)
+        return information, gradient, cost
+
+    def information(
+        self, p: FloatArray, coloured: bool
+    ) -> tuple[FloatArray, FloatArray, float, FloatArray]:
+        """F, ∂J/∂p and J at p (module doc) and, when ``coloured``, the middle M of the
+        coloured-innovation sandwich F⁻¹ M F⁻¹: F with its innovation term
+        ``Σ Sᵀ B⁻¹ S`` replaced by Morelli & Klein's ``Σ_i Σ_j S_iᵀ B⁻¹ R̂_νν(i−j) B⁻¹ S_j``
+        (:func:`~flexflight.identify.time_domain.coloured_residuals.coloured_information`,
+        W = B⁻¹), the trace term of B's dependence on p kept; M = F for white innovations of
+        covariance B. Zeros when not ``coloured``."""
         layout = self.layout
         size = layout.size
         information, gradient = np.zeros((size, size)), np.zeros(size)
+        middle = np.zeros((size, size))
         nominal = []
         for m in range(len(self.problem.records)):
             index = layout.local(m)
@@ -460,15 +488,16 @@ class _FilterObjective:
             scaled = np.einsum("ab,bci->aci", weight, d_cov)
             weighted_nu = nu @ weight
             samples = nu.shape[0]
-            information[np.ix_(index, index)] += np.einsum(
-                "tai,ab,tbj->ij", s, weight, s
-            ) + 0.5 * samples * np.einsum("abi,baj->ij", scaled, scaled)
+            trace = 0.5 * samples * np.einsum("abi,baj->ij", scaled, scaled)
+            information[np.ix_(index, index)] += np.einsum("tai,ab,tbj->ij", s, weight, s) + trace
+            if coloured:
+                middle[np.ix_(index, index)] += coloured_information(s, nu, weight) + trace
             gradient[index] += (
                 np.einsum("ta,tai->i", weighted_nu, s)
                 - 0.5 * np.einsum("ta,abi,tb->i", weighted_nu, d_cov, weighted_nu)
                 + 0.5 * samples * np.einsum("aai->i", scaled)
             )
-        return information, gradient, self._cost(nominal)
+        return information, gradient, self._cost(nominal), middle
 
     def relax(self, p: FloatArray) -> tuple[float, float]:
         """R̂ = diag(B̂ − C P Cᵀ − D_w σ² D_wᵀ), floored at MEASUREMENT_FLOOR·B̂_ii.
@@ -718,9 +747,10 @@ def _result(
     method: str,
 ) -> FilterErrorResult:
     """Accuracy at the final estimate, the filters and the innovations of every maneuver."""
-    information, _, _ = objective.linearize(p)
+    information, _, _, middle = objective.information(p, coloured=True)
     accuracy = information_accuracy(information, names, LABEL)
     sigma = accuracy.cramer_rao
+    corrected, negative = accuracy.corrected_bounds(middle)
     layout, problem = objective.layout, objective.problem
     n_model = layout.n_theta
     n_theta = objective.n_params
@@ -744,9 +774,12 @@ def _result(
         parameter_names=tuple(problem.model.parameter_names),
         estimate=p[:n_theta].copy(),
         cramer_rao=sigma[:n_theta],
+        cramer_rao_corrected=corrected[:n_theta],
         process_noise_inputs=noise,
         process_noise=np.abs(p[n_theta:n_model]),
         process_noise_cramer_rao=sigma[n_theta:n_model],
+        process_noise_cramer_rao_corrected=corrected[n_theta:n_model],
+        negative_corrected_variance=tuple(names[i] for i in negative if i < n_model),
         measurement_noise=np.diag(objective.variance),
         constrained_outputs=objective.constrained,
         fitted_outputs=problem.fitted,

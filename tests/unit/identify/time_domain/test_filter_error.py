@@ -17,6 +17,10 @@ from scipy.signal import cont2discrete
 from flexflight.errors import IdentificationError
 from flexflight.identify.structures.linear_structure import LinearStructure, Parameter
 from flexflight.identify.structures.parameterized_model import LinearStructureModel, ManeuverRecord
+from flexflight.identify.time_domain.coloured_residuals import (
+    coloured_information,
+    residual_correlation,
+)
 from flexflight.identify.time_domain.filter_error import estimate_filter_error, steady_state_filter
 from flexflight.identify.time_domain.output_error import estimate_output_error
 from gust_short_period import DT, gust_record, gust_structure
@@ -33,6 +37,26 @@ def test_without_process_noise_inputs_it_is_output_error() -> None:
     np.testing.assert_allclose(fe.measurement_noise, oe.residual_covariance, rtol=1e-8)
     np.testing.assert_allclose(fe.cost_history, oe.cost_history, rtol=1e-9)
     assert fe.process_noise.shape == (0,)
+    # Morelli–Klein's sandwich with W = B⁻¹ = R⁻¹ (B independent of p, no trace term) is
+    # output error's coloured-residual bound
+    np.testing.assert_allclose(fe.cramer_rao_corrected, oe.cramer_rao_corrected, rtol=1e-5)
+
+
+def test_coloured_information_takes_the_whole_weight_matrix() -> None:
+    """W given as a diagonal matrix equals W given by its diagonal (exactly the same sums),
+    and a full W is the weighted sum with (W S) in place of diag(W) S."""
+    rng = np.random.default_rng(1)
+    s, v = rng.normal(size=(200, 3, 2)), rng.normal(size=(200, 3))
+    w = np.array([1.0, 2.0, 0.5])
+    np.testing.assert_allclose(
+        coloured_information(s, v, np.diag(w), 5), coloured_information(s, v, w, 5), rtol=1e-12
+    )
+    full = np.array([[2.0, 0.3, 0.0], [0.3, 1.0, 0.2], [0.0, 0.2, 1.5]])
+    r = residual_correlation(v, 0)[0]  # lag 0 only: Σ_i (W S_i)ᵀ r(0) (W S_i)
+    ws = np.einsum("ab,nbp->nap", full, s)
+    np.testing.assert_allclose(
+        coloured_information(s, v, full, 0), np.einsum("nap,ab,nbq->pq", ws, r, ws), rtol=1e-10
+    )
 
 
 def test_without_turbulence_the_estimate_tends_to_output_error() -> None:
