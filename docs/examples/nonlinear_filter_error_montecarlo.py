@@ -129,10 +129,15 @@ def realization(index: int) -> dict[str, Any]:
     }
 
 
+def converged(data: dict[str, Any]) -> list[dict[str, Any]]:
+    """The realizations whose filter error converged (the statistics are over these)."""
+    return [r for r in data["realizations"] if r["filter_error"]["converged"]]
+
+
 def normalized(data: dict[str, Any]) -> dict[str, np.ndarray]:
     """(estimate − truth)/bound per realization (rows) and unknown (columns): filter error
     conventional and corrected (θ then σ_u, σ_w), output error conventional and corrected."""
-    runs = data["realizations"]
+    runs = converged(data)
     out: dict[str, list[list[float]]] = {
         k: [] for k in ("fe", "fe_corrected", "oe", "oe_corrected")
     }
@@ -160,41 +165,45 @@ def normalized(data: dict[str, Any]) -> dict[str, np.ndarray]:
 
 
 def table(data: dict[str, Any]) -> str:
-    """Markdown: mean, standard deviation and fraction within 2 of the normalized errors."""
+    """Markdown: mean (± its standard error), standard deviation and fraction within 2 of the
+    normalized errors over the converged realizations; the others listed."""
     z = normalized(data)
     names = [*data["parameters"], *data["process_noise_inputs"]]
     runs = data["realizations"]
+    count = len(converged(data))
     lines = [
-        f"{len(runs)} realizations; filter error converged in "
-        f"{sum(r['filter_error']['converged'] for r in runs)}, output error in "
-        f"{sum(r['output_error']['converged'] for r in runs)}.",
+        f"{len(runs)} realizations; the filter error converged in {count} (the statistics are "
+        f"over these), output error in {sum(r['output_error']['converged'] for r in runs)}.",
         "",
         "| unknown | FE mean | FE std | FE within 2 | FE corr. mean | FE corr. std | "
         "FE corr. within 2 | OE mean | OE std | OE corr. within 2 |",
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
+
+    def stats(values: np.ndarray) -> list[str]:
+        spread = np.std(values, ddof=1)
+        return [
+            f"{np.mean(values):+.2f} ± {spread / np.sqrt(values.size):.2f}",
+            f"{spread:.2f}",
+            f"{np.mean(np.abs(values) < 2):.2f}",
+        ]
+
     for j, name in enumerate(names):
-        fe, fc = z["fe"][:, j], z["fe_corrected"][:, j]
-        cells = [
-            f"{np.mean(fe):+.2f}",
-            f"{np.std(fe, ddof=1):.2f}",
-            f"{np.mean(np.abs(fe) < 2):.2f}",
-        ]
-        cells += [
-            f"{np.mean(fc):+.2f}",
-            f"{np.std(fc, ddof=1):.2f}",
-            f"{np.mean(np.abs(fc) < 2):.2f}",
-        ]
+        cells = stats(z["fe"][:, j]) + stats(z["fe_corrected"][:, j])
         if j < len(data["parameters"]):
-            oe, oc = z["oe"][:, j], z["oe_corrected"][:, j]
-            cells += [
-                f"{np.mean(oe):+.2f}",
-                f"{np.std(oe, ddof=1):.2f}",
-                f"{np.mean(np.abs(oc) < 2):.2f}",
-            ]
+            covered = np.mean(np.abs(z["oe_corrected"][:, j]) < 2)
+            cells += [*stats(z["oe"][:, j])[:2], f"{covered:.2f}"]
         else:
             cells += ["–", "–", "–"]
         lines.append(f"| {LABELS.get(name, name)} | " + " | ".join(cells) + " |")
+    for run in runs:
+        fe = run["filter_error"]
+        if not fe["converged"]:
+            off = (np.array(fe["estimate"]) - run["truth"]) / np.array(fe["cramer_rao"])
+            lines.append(
+                f"\nNot converged: realization {run['index']} ({fe['iterations']} iterations, "
+                f"{fe['message'].split(';')[0]}): (θ̂ − θ)/CR = {np.round(off, 2).tolist()}."
+            )
     return "\n".join(lines)
 
 
@@ -223,8 +232,8 @@ def plot(data: dict[str, Any]) -> None:
     ax.set_ylabel("(estimate − truth) / bound")
     ax.legend(loc="lower left", fontsize=7)
     ax.set_title(
-        f"Filter error, seed 000 turbulent +qs mode1 step: {len(data['realizations'])} "
-        "independent realizations (bars: means; dashed: ±2)",
+        f"Filter error, seed 000 turbulent +qs mode1 step: {len(converged(data))} converged "
+        f"of {len(data['realizations'])} independent realizations (bars: means; dashed: ±2)",
         fontsize=9,
     )
     save_figure(fig, FIGURES / "filter_error_montecarlo")
