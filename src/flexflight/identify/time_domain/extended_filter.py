@@ -61,6 +61,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from flexflight.assembly.compiled import (
+    LANES,
     CompiledParameters,
     compiled_parameters,
     rk4_outputs_compiled,
@@ -147,6 +148,16 @@ class GustShaping:
             noise[part, j] = vectors[:, -1] * np.sqrt(max(values[-1], 0.0))
             start += size
         return transition, output, noise
+
+
+def _one_block(rows: NDArray[np.intp]) -> NDArray[np.intp]:
+    """Batch rows of one compiled call: one row, or ``LANES`` rows (padded with copies of the
+    last), so that every call is a single block of the compiled RK4, run on the calling
+    thread (several blocks start numba's thread pool: measured 0.24 s against 2.2 s per
+    35-row pass of this filter on the 2 loaded cores)."""
+    if rows.size in (1, LANES):
+        return rows
+    return np.concatenate([rows, np.full(LANES - rows.size, rows[-1])])
 
 
 @dataclass(frozen=True)
@@ -240,9 +251,14 @@ class AircraftDynamics:
         if not self.model.compiled:
             return _Flight(system, None)
         distinct, first, which = np.unique(theta, axis=0, return_index=True, return_inverse=True)
-        rows = tuple(compiled_parameters(base.params.with_matrix(matrices[i])) for i in first)
-        groups = tuple(np.flatnonzero(which.ravel() == g) for g in range(distinct.shape[0]))
-        return _Flight(system, rows, groups)
+        rows, groups = [], []
+        for g in range(distinct.shape[0]):
+            params = compiled_parameters(base.params.with_matrix(matrices[first[g]]))
+            members = np.flatnonzero(which.ravel() == g)
+            for start in range(0, members.size, LANES):
+                rows.append(params)
+                groups.append(_one_block(members[start : start + LANES]))
+        return _Flight(system, tuple(rows), tuple(groups))
 
     def _advance(
         self,
@@ -296,7 +312,7 @@ class AircraftDynamics:
                 states, outputs = rk4_outputs_compiled(
                     params, t, state[rows], u[:, rows], linear_inputs=linear
                 )
-                seen[rows], state[rows] = outputs[0], states[-1]
+                seen[rows], state[rows] = outputs[0], states[-1]  # a padded row: its last copy
         moved: FloatArray = system.chart_from_state(state) if step else chart
         fitted: FloatArray = seen[:, self._output_columns()]
         return fitted, moved
