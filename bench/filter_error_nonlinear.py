@@ -4,8 +4,8 @@ Case: seed 000's turbulent build-up step (+qs mode1, ``docs/examples/mode_buildu
 ``campaign(gusts=True)``: two 6 s maneuvers at 50 Hz), Dryden forming-filter states
 (``estimate_filter_error_nonlinear(gusts=GustShaping.dryden(V, h))``). The same
 :class:`~flexflight.identify.time_domain.extended_filter.AircraftDynamics` with the model's
-``compiled`` flag on (one compiled RK4 call per distinct θ row and sample,
-``rk4_outputs_compiled``) and off (the numpy RK4 batched over the rows), in one process:
+``compiled`` flag on (per sample, one ``rk4_outputs_compiled`` call of one block of up to 16
+SIMD lanes per distinct θ row) and off (the numpy RK4 batched over the rows), in one process:
 
 * **one innovations pass**: the 35-row sensitivity batch of one maneuver (nominal, ± each of
   4 θ, 2 σ, 7 initial states and 4 biases; 9 distinct θ), its linearization and the
@@ -128,9 +128,11 @@ def main(argv: list[str] | None = None) -> int:
         *machine_lines(),
         "",
         "Seed 000's turbulent +qs mode1 step, Dryden gust states, 2 × 301 samples; "
-        "`AircraftDynamics` with `AircraftModel(compiled=True)` (one `rk4_outputs_compiled` "
-        "call per distinct θ row and sample) against `compiled=False` (numpy RK4 batched over "
-        "the rows), same process, one run each.",
+        "`AircraftDynamics` with `AircraftModel(compiled=True)` (per sample, one "
+        "`rk4_outputs_compiled` call of one SIMD block per distinct θ row) against "
+        "`compiled=False` (numpy RK4 batched over the rows), same process, one run each. "
+        "Before each call was made one block, the compiled pass took 2.2–2.5 s here "
+        "(numba's thread pool started for every multi-block call on the loaded cores).",
         "",
         "| what | numpy [s] | compiled [s] | ratio |",
         "|---|---:|---:|---:|",

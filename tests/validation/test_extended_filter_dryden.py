@@ -38,9 +38,11 @@ converged; ``docs/flexible-identification.md``), not from this realization:
 * the largest |bias| below half the output error's (92 % of the realizations);
 * convergence (38 of 40).
 
-Run time: about 75 s for the whole case (campaign, output error, filter error) at load 2 on
-the 2-core machine with the compiled predictor (it was 822 s under pytest with the numpy
-one), so it runs in the normal suite.
+With the coloured-innovation bounds this realization is −1.57, −2.04, −1.21, −0.50 bounds
+off, σ̂ 0.343 ± 0.082 and 0.325 ± 0.029 m/s.
+
+Run time: 35.5 s under pytest at load 1.8 on the 2-core machine with the compiled predictor
+(it was 822 s with the numpy one), so it runs in the normal suite.
 """
 
 from __future__ import annotations
@@ -64,8 +66,8 @@ from flexflight.identify.time_domain.output_error import estimate_output_error
 EXAMPLES = Path(__file__).parents[2] / "docs" / "examples"
 
 
-@pytest.mark.slow  # about 75 s on the loaded 2-core machine
-def test_dryden_filter_error_brings_the_turbulent_buildup_within_two_bounds() -> None:
+@pytest.mark.slow  # about 36 s on the loaded 2-core machine
+def test_dryden_filter_error_on_the_turbulent_buildup_as_its_monte_carlo() -> None:
     sys.path.insert(0, str(EXAMPLES))
     from mode_buildup_figures import (  # type: ignore[import-not-found]
         ALTITUDE,
