@@ -8,8 +8,9 @@ Waszak–Schmidt aircraft (nonlinear 6-DOF, 150 m/s at 3000 m), a 3-2-1-1 elevat
 4 s at 25 Hz (5 s before; cut for the suite's time, same claims and tolerances), an
 unmeasured sample-held white vertical gust ``gust_w`` of σ = 2 m/s, white measurement noise
 on q, θ, α; q and θ fitted; Cmα and Cmq estimated. Shortened (one maneuver, two
-derivatives); still 3–4 min per seed on the loaded 2-core machine (numpy kernel, five calls
-per sample).
+derivatives). The fitted model uses the compiled predictor (``compiled=True``; equal to the
+numpy one to round-off): 5.5 s per seed under pytest at load 2–4, against 137 s with the
+numpy predictor at the same load.
 
 Measured (|θ̂ − θ|/CR for Cmα, Cmq): seed 7, 4 s: output error 6.8, 24.8; filter error 0.4,
 2.4, σ̂ = 1.54 ± 0.35 m/s, 7 iterations (5 s: output error 6.6, 29.5; filter error 0.5, 2.5,
@@ -45,7 +46,9 @@ DURATION = 4.0  # [s] the record tested (5 s before, module doc)
 def _models() -> tuple[AircraftModel, AircraftModel]:
     system = build_system(catalog.load("waszak-schmidt"), None, ModeSelection.rigid())
     point = trim(system, TrimCondition.level(speed=150.0, altitude=3000.0)).point
-    fit = AircraftModel(system, point, PARAMETERS, ("elevator",), OUTPUTS, input_hold="zero-order")
+    fit = AircraftModel(
+        system, point, PARAMETERS, ("elevator",), OUTPUTS, input_hold="zero-order", compiled=True
+    )
     truth = AircraftModel(
         system, point, PARAMETERS, ("elevator", "gust_w"), OUTPUTS, input_hold="zero-order"
     )
@@ -67,7 +70,7 @@ def gust_record(truth: AircraftModel, seed: int, duration: float = 5.0) -> Maneu
     return ManeuverRecord("3211", times, elevator[:, None], measured, ("elevator",), OUTPUTS)
 
 
-@pytest.mark.slow  # 3-4 min per seed on the loaded 2-core machine
+@pytest.mark.slow  # about 6 s per seed on the loaded 2-core machine (compiled predictor)
 @pytest.mark.parametrize("seed", [7])  # seed 1 measured by hand (above): suite time
 def test_filter_error_cuts_the_gust_bias_of_output_error(seed: int) -> None:
     fit, truth = _models()
