@@ -39,7 +39,7 @@ def _model() -> AircraftModel:
     aircraft = catalog.load("waszak-schmidt")
     system = build_system(aircraft, None, ModeSelection.rigid())
     point = trim(system, TrimCondition.level(speed=150.0, altitude=3000.0)).point
-    return AircraftModel(system, point, PARAMETERS, ("elevator",), OUTPUTS)
+    return AircraftModel(system, point, PARAMETERS, ("elevator",), OUTPUTS, compiled=True)
 
 
 def _record(model: AircraftModel, theta: np.ndarray) -> ManeuverRecord:
@@ -53,7 +53,8 @@ def _record(model: AircraftModel, theta: np.ndarray) -> ManeuverRecord:
     return ManeuverRecord("3211", times, elevator, noisy, ("elevator",), OUTPUTS)
 
 
-@pytest.mark.slow  # about 30 s on the loaded 2-core machine: numpy kernel, one call per sample
+# 1.9 s with the compiled predictor (23 s with the numpy one; the two are compared in
+# test_extended_filter_compiled.py)
 def test_without_process_noise_filter_error_is_output_error() -> None:
     model = _model()
     record = _record(model, model.start)
