@@ -19,8 +19,8 @@ convergence.
 Run: ``OPENBLAS_NUM_THREADS=1 python docs/examples/nonlinear_filter_error_montecarlo.py`` (a
 few seconds) plots ``docs/figures/filter_error_montecarlo`` from
 ``docs/examples/data/nonlinear_filter_error_montecarlo.json`` and prints the table. ``--fit N
-[--workers 2]`` fits realizations 0 … N−1 that the JSON lacks (about 75 s each on an idle
-core) and rewrites it after each one.
+[--workers 2]`` fits realizations 0 … N−1 that the JSON lacks (20–110 s each with two
+workers on the two loaded cores) and rewrites it after each one.
 """
 
 from __future__ import annotations

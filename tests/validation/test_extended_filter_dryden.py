@@ -23,20 +23,20 @@ dynamic modes (docs/flexible-identification.md, "What kept CZα outside 2 bounds
 Tolerance: issue 16 asks each of CZα, Cmα, Cmq, Cmδe within 2 Cramér–Rao bounds of the
 truth. Measured on these records with the compiled predictor (the numpy predictor gave the
 same estimates to 0.002 bounds, the iteration's tolerance): converged in 15 iterations,
-−1.72, −2.03, −1.15, −0.49 conventional bounds off; σ̂ 0.343 ± 0.073 and 0.325 ± 0.029 m/s
+−1.72, −2.03, −1.15, −0.48 conventional bounds off; σ̂ 0.343 ± 0.073 and 0.325 ± 0.029 m/s
 against 0.335 m/s; output error −2.2, −11.3, +5.5, +13.6. **The acceptance is not met for
-Cmα**, by 0.03 bounds. What is asserted comes from the Monte Carlo over 40 independent
-realizations of this case (``docs/examples/nonlinear_filter_error_montecarlo.py``, 38
+Cmα**, by 0.03 bounds. What is asserted comes from the Monte Carlo over 80 independent
+realizations of this case (``docs/examples/nonlinear_filter_error_montecarlo.py``, 72
 converged; ``docs/flexible-identification.md``), not from this realization:
 
-* the coloured-innovation (Morelli–Klein) bound is used: its coverage was equal to or above
-  the conventional one's for every unknown (by at most one realization in 38);
+* the coloured-innovation (Morelli–Klein) bound is used: its 2-bound coverage was equal to
+  or above the conventional one's for every unknown (by at most one realization in 72);
 * all four within 3 corrected bounds (all four were in 92 % of the realizations; within 2
-  only in 58 %, because Cmδe is biased by +1.4 bounds and Cmq by +0.8);
-* σ̂ of both gusts within 2 corrected bounds of the simulated intensity (each in 89 % and
-  97 % of the realizations, both in 87 %);
-* the largest |bias| below half the output error's (92 % of the realizations);
-* convergence (38 of 40).
+  only in 56 %, because Cmδe is biased by +1.3 bounds and Cmq by +0.9);
+* σ̂ of both gusts within 2 corrected bounds of the simulated intensity (each in 88 % and
+  90 % of the realizations, both in 79 %);
+* the largest |bias| below half the output error's (94 % of the realizations);
+* convergence (72 of 80).
 
 With the coloured-innovation bounds this realization is −1.57, −2.04, −1.21, −0.50 bounds
 off, σ̂ 0.343 ± 0.082 and 0.325 ± 0.029 m/s.
