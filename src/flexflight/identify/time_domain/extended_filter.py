@@ -164,7 +164,8 @@ def _one_block(rows: NDArray[np.intp]) -> NDArray[np.intp]:
 class _Flight:
     """The aircraft at one θ batch: the batched system (numpy kernel, outputs) and, for a
     compiled model, the compiled parameters of each distinct θ row with the batch rows that
-    share it (rows that differ only in σ, x̂_0 or b run in one compiled call)."""
+    share it (rows that differ only in σ, x̂_0 or b run in the same calls, each of one block:
+    :func:`_one_block`)."""
 
     system: System
     compiled: tuple[CompiledParameters, ...] | None
