@@ -14,12 +14,14 @@ a speed-altitude grid where every point trims, run in one process in these ways:
   single-threaded worker processes (``Client.get_executor()``).
 
 The aircraft is loaded once, before any clock starts, and given to the study as an object (every
-configuration would read the same file). Pools and the cluster are started before the clock
-starts (their start-up is printed
-separately); each figure is the best of ``--repeats`` rounds that run every configuration in
-turn (wall time, and the CPU time of this process, which the load of other work barely moves:
-the in-process overhead is judged on it), so the first run imports the task code
-in the cluster's workers (the local pool's workers fork from a server that has imported it).
+configuration would read the same file). The in-process configurations are timed first,
+before any pool or cluster exists (the LocalCluster's scheduler runs in this process and
+takes its share of the interpreter); then pools and the cluster are started before the clock
+starts (their start-up is printed separately) and the pooled configurations timed. Each
+figure is the best of ``--repeats`` rounds that run every configuration of its phase in turn
+(wall time, and the CPU time of this process: the in-process overhead is judged on it), so
+the first run imports the task code in the cluster's workers (the local pool's workers fork
+from a server that has imported it).
 Points per second per core divide by the worker processes used. Usage::
 
     OPENBLAS_NUM_THREADS=1 .venv/bin/python bench/envelope.py [--write docs/performance.md]
@@ -30,6 +32,7 @@ from __future__ import annotations
 import argparse
 import gc
 import os
+import shutil
 import sys
 import tempfile
 import time
@@ -115,10 +118,12 @@ def _engine(
     assert run.complete and run.failed == 0, run
 
 
-def measure(
-    label: str, study: Any, executors: dict[str, Executor], repeats: int
-) -> tuple[list[str], str]:
-    """Table rows and the note of one study in every configuration."""
+Configuration = tuple[str, Callable[[], Any], int]
+"""Row label, the timed call and the worker processes it uses."""
+
+
+def in_process(study: Any, root: Path) -> list[Configuration]:
+    """The batched call (the baseline) and the engine in this process."""
     from flexflight.envelope.engine import plan
     from flexflight.envelope.tasks import evaluate
 
@@ -128,33 +133,45 @@ def measure(
     result = evaluate(whole)
     assert not any(result.errors), set(result.errors)
     c = study.chunk_size
-    with tempfile.TemporaryDirectory() as folder:
-        root = Path(folder)
-        timed = [
-            ("batched in-process call (baseline)", lambda: evaluate(whole), 1),
-            (f"engine in process, chunks of {c}", lambda: _engine(study, root), 1),
-            (f"engine in process, one chunk of {n}", lambda: _engine(study, root, None, n), 1),
-            (
-                f"local pool, 1 worker, chunks of {c}",
-                lambda: _engine(study, root, executors["one"]),
-                1,
-            ),
-            (
-                f"local pool, 2 workers, chunks of {c}",
-                lambda: _engine(study, root, executors["two"]),
-                2,
-            ),
-            (
-                f"LocalCluster, 2 workers, chunks of {c}",
-                lambda: _engine(study, root, executors["cluster"]),
-                2,
-            ),
-        ]
-        walls, cpus, loads = interleaved([function for _, function, _ in timed], repeats)
+    return [
+        ("batched in-process call (baseline)", lambda: evaluate(whole), 1),
+        (f"engine in process, chunks of {c}", lambda: _engine(study, root), 1),
+        (f"engine in process, one chunk of {n}", lambda: _engine(study, root, None, n), 1),
+    ]
+
+
+def pooled(study: Any, root: Path, executors: dict[str, Executor]) -> list[Configuration]:
+    """The engine on the local pools of 1 and 2 workers and on the LocalCluster."""
+    c = study.chunk_size
+    return [
+        (f"local pool, 1 worker, chunks of {c}", lambda: _engine(study, root, executors["one"]), 1),
+        (
+            f"local pool, 2 workers, chunks of {c}",
+            lambda: _engine(study, root, executors["two"]),
+            2,
+        ),
+        (
+            f"LocalCluster, 2 workers, chunks of {c}",
+            lambda: _engine(study, root, executors["cluster"]),
+            2,
+        ),
+    ]
+
+
+Timed = tuple[list[Configuration], tuple[list[float], list[float], list[float]]]
+
+
+def report(label: str, study: Any, timed: Timed) -> tuple[list[str], str]:
+    """Table rows and the note of one study from its timed configurations (in-process ones
+    first, then the pooled ones)."""
+    configurations, (walls, cpus, loads) = timed
+    n = int(np.prod([len(a.values) for a in study.axes]))
     rows = [
         f"| {label} | {name} | {n} | {wall:.3f} | {cpu:.3f} | {n / wall:.1f} | "
         f"{n / wall / cores:.1f} | {wall / walls[0]:.3f} | {cpu / cpus[0]:.3f} | {load:.1f} |"
-        for (name, _, cores), wall, cpu, load in zip(timed, walls, cpus, loads, strict=True)
+        for (name, _, cores), wall, cpu, load in zip(
+            configurations, walls, cpus, loads, strict=True
+        )
     ]
     t_batch, t_engine, t_engine_one, t_pool1, t_pool2, t_cluster = walls
     chunked, whole_chunk = cpus[1] / cpus[0] - 1.0, cpus[2] / cpus[0] - 1.0
@@ -165,7 +182,7 @@ def measure(
 
     note = (
         f"{label}: engine overhead over the batched call in CPU time {chunked:+.1%} in the "
-        f"study's chunks of {c} (aim < {AIM_OVERHEAD:.0%}: "
+        f"study's chunks of {study.chunk_size} (aim < {AIM_OVERHEAD:.0%}: "
         f"{judged(chunked, AIM_OVERHEAD, False)}), {whole_chunk:+.1%} in one chunk; in wall "
         f"time {t_engine / t_batch - 1.0:+.1%} and {t_engine_one / t_batch - 1.0:+.1%}; "
         f"2 local workers against 1: {scaling:.3f}x (aim >= {AIM_SCALING}x: "
@@ -173,6 +190,15 @@ def measure(
         f"{t_pool1 / t_cluster:.3f}x."
     )
     return rows, note
+
+
+def _timed(configurations: list[Configuration], repeats: int) -> Timed:
+    return configurations, interleaved([function for _, function, _ in configurations], repeats)
+
+
+def _joined(first: Timed, second: Timed) -> Timed:
+    (a, (wa, ca, la)), (b, (wb, cb, lb)) = first, second
+    return a + b, (wa + wb, ca + cb, la + lb)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -190,6 +216,11 @@ def main(argv: list[str] | None = None) -> int:
     load_before = os.getloadavg()[0]
     rows: list[str] = []
     notes: list[str] = []
+    chosen = studies(args.points)
+    root = Path(tempfile.mkdtemp(prefix="flexflight-envelope-bench-"))
+    # the in-process configurations first, before any pool or cluster exists: the
+    # LocalCluster's scheduler runs in this process and takes its share of the GIL
+    local = {label: _timed(in_process(s, root), args.repeats) for label, s in chosen.items()}
     start = time.perf_counter()
     with backends.executor("local", workers=1) as one:
         _warm(one, 1)
@@ -210,10 +241,12 @@ def main(argv: list[str] | None = None) -> int:
                 _warm(cluster_executor, 2)
                 startup_cluster = time.perf_counter() - start
                 executors = {"one": one, "two": two, "cluster": cluster_executor}
-                for label, study in studies(args.points).items():
-                    found, note = measure(label, study, executors, args.repeats)
+                for label, study in chosen.items():
+                    timed = _timed(pooled(study, root, executors), args.repeats)
+                    found, note = report(label, study, _joined(local[label], timed))
                     rows += found
                     notes.append(note)
+    shutil.rmtree(root, ignore_errors=True)
     load_after = os.getloadavg()[0]
     header = [
         "| aircraft | configuration | points | wall [s] | CPU [s] | points/s | points/s/core | "
