@@ -16,8 +16,8 @@ a speed-altitude grid where every point trims, run in one process in these ways:
 The aircraft is loaded once, before any clock starts, and given to the study as an object (every
 configuration would read the same file). The in-process configurations are timed first,
 before any pool or cluster exists (the LocalCluster's scheduler runs in this process and
-takes its share of the interpreter); then pools and the cluster are started before the clock
-starts (their start-up is printed separately) and the pooled configurations timed. Each
+takes its share of the interpreter), then the local pools, then the LocalCluster alone,
+each started and warm before its clock starts (start-up printed separately). Each
 figure is the best of ``--repeats`` rounds that run every configuration of its phase in turn
 (wall time, and the CPU time of this process: the in-process overhead is judged on it), so
 the first run imports the task code in the cluster's workers (the local pool's workers fork
@@ -140,8 +140,8 @@ def in_process(study: Any, root: Path) -> list[Configuration]:
     ]
 
 
-def pooled(study: Any, root: Path, executors: dict[str, Executor]) -> list[Configuration]:
-    """The engine on the local pools of 1 and 2 workers and on the LocalCluster."""
+def pools(study: Any, root: Path, executors: dict[str, Executor]) -> list[Configuration]:
+    """The engine on the local pools of 1 and 2 workers."""
     c = study.chunk_size
     return [
         (f"local pool, 1 worker, chunks of {c}", lambda: _engine(study, root, executors["one"]), 1),
@@ -150,12 +150,13 @@ def pooled(study: Any, root: Path, executors: dict[str, Executor]) -> list[Confi
             lambda: _engine(study, root, executors["two"]),
             2,
         ),
-        (
-            f"LocalCluster, 2 workers, chunks of {c}",
-            lambda: _engine(study, root, executors["cluster"]),
-            2,
-        ),
     ]
+
+
+def cluster(study: Any, root: Path, executor: Executor) -> list[Configuration]:
+    """The engine on the LocalCluster of 2 workers."""
+    name = f"LocalCluster, 2 workers, chunks of {study.chunk_size}"
+    return [(name, lambda: _engine(study, root, executor), 2)]
 
 
 Timed = tuple[list[Configuration], tuple[list[float], list[float], list[float]]]
@@ -218,8 +219,8 @@ def main(argv: list[str] | None = None) -> int:
     notes: list[str] = []
     chosen = studies(args.points)
     root = Path(tempfile.mkdtemp(prefix="flexflight-envelope-bench-"))
-    # the in-process configurations first, before any pool or cluster exists: the
-    # LocalCluster's scheduler runs in this process and takes its share of the GIL
+    # one phase per backend, nothing else alive: the LocalCluster's scheduler runs in this
+    # process (a share of the interpreter) and its workers beat on the cores
     local = {label: _timed(in_process(s, root), args.repeats) for label, s in chosen.items()}
     start = time.perf_counter()
     with backends.executor("local", workers=1) as one:
@@ -229,23 +230,31 @@ def main(argv: list[str] | None = None) -> int:
         with backends.executor("local", workers=2) as two:
             _warm(two, 2)
             startup_pool2 = time.perf_counter() - start
-            start = time.perf_counter()
-            with (
-                LocalCluster(
-                    n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
-                    silence_logs=50,
-                ) as cluster,
-                Client(cluster) as client,
-            ):  # fmt: skip
-                cluster_executor = client.get_executor()
-                _warm(cluster_executor, 2)
-                startup_cluster = time.perf_counter() - start
-                executors = {"one": one, "two": two, "cluster": cluster_executor}
-                for label, study in chosen.items():
-                    timed = _timed(pooled(study, root, executors), args.repeats)
-                    found, note = report(label, study, _joined(local[label], timed))
-                    rows += found
-                    notes.append(note)
+            executors = {"one": one, "two": two}
+            pooled = {
+                label: _timed(pools(s, root, executors), args.repeats)
+                for label, s in chosen.items()
+            }
+    start = time.perf_counter()
+    with (
+        LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+            silence_logs=50,
+        ) as local_cluster,
+        Client(local_cluster) as client,
+    ):  # fmt: skip
+        cluster_executor = client.get_executor()
+        _warm(cluster_executor, 2)
+        startup_cluster = time.perf_counter() - start
+        clustered = {
+            label: _timed(cluster(s, root, cluster_executor), args.repeats)
+            for label, s in chosen.items()
+        }
+    for label, study in chosen.items():
+        timed = _joined(_joined(local[label], pooled[label]), clustered[label])
+        found, note = report(label, study, timed)
+        rows += found
+        notes.append(note)
     shutil.rmtree(root, ignore_errors=True)
     load_after = os.getloadavg()[0]
     header = [
@@ -258,8 +267,9 @@ def main(argv: list[str] | None = None) -> int:
         "",
         *machine_lines(),
         "",
-        f"Best of {args.repeats} interleaved rounds; pools and cluster started and warm before "
-        "timing "
+        f"Best of {args.repeats} interleaved rounds; in process, then the local pools, then "
+        "the LocalCluster, each phase with no other backend alive; pools and cluster started "
+        "and warm before timing "
         f"(start-up: local pool of 1 {startup_pool1:.1f} s, of 2 {startup_pool2:.1f} s, "
         f"LocalCluster of 2 {startup_cluster:.1f} s).",
         "",
@@ -267,8 +277,8 @@ def main(argv: list[str] | None = None) -> int:
         *rows,
         "",
         *notes,
-        "Configurations run in turn, round after round; wall and CPU are the best of the "
-        "rounds, CPU the time of this process (its threads included, a pool's workers not), "
+        "Configurations of a phase run in turn, round after round; wall and CPU are the best "
+        "of the rounds, CPU the time of this process (its threads included, a pool's workers not), "
         "load the one-minute load average at the best wall time. "
         f"One-minute load average {load_before:.2f} before and {load_after:.2f} after the run "
         "(its own workers included): "
