@@ -8,8 +8,9 @@ Measures, in one process and on the same input histories:
   bare integrator ``core.integrators.rk4`` with ``System.rhs``,
 * the compiled (numba) RK4 ``flexflight.assembly.compiled.compiled_rk4``,
   one thread and all of numba's threads (batches in blocks of ``LANES`` runs, SIMD
-  over the runs), and ``compiled_rk4_outputs`` with the outputs evaluated in its
-  step loop, and simulate() with an output selection (``outputs=``, what an envelope or
+  over the runs), and ``compiled_rk4_outputs`` with the outputs compiled (in the step
+  loop for blocks of runs, after the integration with the samples as lanes for a single
+  run), and simulate() with an output selection (``outputs=``, what an envelope or
   Monte Carlo batch stores) beside simulate() with all outputs,
 * the per-call cost of the one-lane compiled derivative and outputs (single runs, the
   piloted engine), in thread CPU time,
@@ -119,7 +120,10 @@ def best_in_turns(repeats: int, calls: list[Callable[[], float]]) -> list[tuple[
     """:func:`best_of` of each of ``calls``, timed in turns: each round times once every call
     that has fewer than ``repeats`` timings or, below ``MAX_CALLS``, fewer than ``MIN_TIMED``
     seconds timed, so that the calls see the same machine load while all of them are timed.
-    Returns the best wall time [s] and the number of timings of each."""
+    Returns the best wall time [s] and the number of timings of each. Each call is made once
+    first, untimed (a kernel it compiles or loads is not its cost)."""
+    for call in calls:
+        call()
     walls: list[list[float]] = [[] for _ in calls]
 
     def needs_more(wall: list[float]) -> bool:
@@ -414,7 +418,7 @@ def measure(args: argparse.Namespace, cache_dir: str) -> int:
         )
     for x0, u, count in ((x1, u1, 1), (xb, ub, 1), (xb, ub, threads)):
         label = (
-            f"compiled: compiled_rk4_outputs (outputs in the step loop), "
+            f"compiled: compiled_rk4_outputs (outputs compiled), "
             f"{count} thread{'s' if count > 1 else ''}"
         )
         compiled_rows.append(
@@ -517,8 +521,10 @@ def measure(args: argparse.Namespace, cache_dir: str) -> int:
         "simulate() rows "
         "include input shaping, actuator limits and the outputs (System.output over the "
         "trajectory); the rk4 and compiled_rk4 rows are the integration alone; "
-        "simulate(RK4(compiled=True)) is the compiled integration with the outputs evaluated "
-        "in its step loop (compiled_rk4_outputs) plus input shaping and actuator limits.",
+        "simulate(RK4(compiled=True)) is the compiled integration with the compiled outputs "
+        "(compiled_rk4_outputs: in the step loop for blocks of 16 runs, after the integration "
+        "with the samples as the 16 lanes for a single run) plus input shaping and actuator "
+        "limits. Every timed call is made once, untimed, before the timings.",
         f"- System.output over the whole trajectory, which simulate() evaluates after the "
         f"integration: {output_walls[0] * 1e3:.3g} ms for one run, "
         f"{output_walls[1] * 1e3:.3g} ms for {args.batch} runs.",
