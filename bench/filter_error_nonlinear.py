@@ -33,8 +33,6 @@ from pathlib import Path
 import numpy as np
 from report_sections import machine_lines, write_section
 
-from flexflight import build_system, catalog, trim
-from flexflight.assembly.options import ModeSelection, ModeTreatment
 from flexflight.identify.structures.aircraft_model import AircraftModel
 from flexflight.identify.structures.parameterized_model import ManeuverRecord
 from flexflight.identify.time_domain.extended_filter import (
@@ -49,11 +47,10 @@ from flexflight.identify.time_domain.output_error import MeasurementProblem, est
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "docs" / "examples"))
 from mode_buildup_figures import (
     ALTITUDE,
-    CONDITION,
     OUTPUTS,
     PARAMETERS,
     SPEED,
-    campaign,
+    turbulent_step,
 )
 
 NOISE = ("gust_u", "gust_w")
@@ -101,14 +98,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--iterations", type=int, default=2, help="iterations of the capped fit")
     args = parser.parse_args(argv)
     load_begin = os.getloadavg()[0]
-    aircraft = catalog.load("waszak-schmidt")
-    truth = build_system(aircraft)
-    records = campaign(truth, trim(truth, CONDITION), gusts=True)
-    selection = ModeSelection(ModeTreatment.OFF, {"mode1": ModeTreatment.QUASI_STATIC})
-    system = build_system(aircraft, None, selection)
-    fast = AircraftModel(
-        system, trim(system, CONDITION).point, PARAMETERS, ("elevator",), OUTPUTS, compiled=True
-    )
+    fast, records, _ = turbulent_step()
     plain = replace(fast, compiled=False)
     first_call, _ = one_pass(dynamics(fast, records[:1]), fast)
     t_fast, nu_fast = one_pass(dynamics(fast, records), fast)

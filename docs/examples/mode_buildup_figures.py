@@ -16,6 +16,7 @@ unmeasured) go through rigid and + quasi-static mode1.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -23,9 +24,16 @@ from numpy.typing import NDArray
 from scipy.signal import lfilter
 
 from flexflight import RK4, TrimCondition, build_system, catalog, simulate, trim
+from flexflight.assembly.options import ModeSelection, ModeTreatment
 from flexflight.assembly.system import System
-from flexflight.identify.structures.aircraft_model import read_derivatives
+from flexflight.identify.structures.aircraft_model import AircraftModel, read_derivatives
 from flexflight.identify.structures.parameterized_model import ManeuverRecord
+from flexflight.identify.time_domain.extended_filter import (
+    GustShaping,
+    estimate_filter_error_nonlinear,
+)
+from flexflight.identify.time_domain.filter_error import FilterErrorResult
+from flexflight.identify.time_domain.output_error import OutputErrorResult, estimate_output_error
 from flexflight.report.buildup_plots import parameter_evolution, residual_figure
 from flexflight.report.plots import save_figure
 from flexflight.simulate.disturbances import turbulence
@@ -96,6 +104,49 @@ def campaign(
         record(truth, point, name, command, noise, gusts, stream)
         for (name, command), (noise, stream) in zip(commands.items(), seeds, strict=True)
     ]
+
+
+def turbulent_step(
+    seeds: tuple[tuple[int, int], tuple[int, int]] | None = None,
+) -> tuple[AircraftModel, list[ManeuverRecord], NDArray[np.float64]]:
+    """The build-up's +qs mode1 model (compiled), the turbulent records flown by the truth
+    (``seeds`` as :func:`campaign`; None: the docs records) and the true θ [file units]."""
+    aircraft = catalog.load("waszak-schmidt")
+    truth_system = build_system(aircraft)
+    truth = read_derivatives(truth_system, PARAMETERS)
+    point = trim(truth_system, CONDITION)
+    records = (
+        campaign(truth_system, point, True)
+        if seeds is None
+        else campaign(truth_system, point, True, seeds)
+    )
+    selection = ModeSelection(ModeTreatment.OFF, {"mode1": ModeTreatment.QUASI_STATIC})
+    system = build_system(aircraft, None, selection)
+    model = AircraftModel(
+        system, trim(system, CONDITION).point, PARAMETERS, ("elevator",), OUTPUTS, compiled=True
+    )
+    return model, records, np.array([truth[n] for n in PARAMETERS])
+
+
+def fit_turbulent_step(
+    model: AircraftModel,
+    records: list[ManeuverRecord],
+    progress: Callable[[int, float], None] | None = None,
+) -> tuple[OutputErrorResult, FilterErrorResult]:
+    """Output error from ``model.start`` (20 iterations at most), then the Dryden filter
+    error from its estimate (15 at most), the gust intensities of u and w estimated: the
+    fit of the docs, the validation test, the bench and the Monte Carlo."""
+    oe = estimate_output_error(model, records, max_iterations=20)
+    fe = estimate_filter_error_nonlinear(
+        model,
+        records,
+        oe.estimate,
+        process_noise_inputs=["gust_u", "gust_w"],
+        gusts=GustShaping.dryden(SPEED, ALTITUDE),
+        max_iterations=15,
+        progress=progress,
+    )
+    return oe, fe
 
 
 def estimate_table(result: BuildupResult, truth: dict[str, float]) -> str:

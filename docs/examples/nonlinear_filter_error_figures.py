@@ -36,48 +36,24 @@ def fit() -> dict[str, Any]:
     """Output error and Dryden filter error of the turbulent +qs mode1 step (module doc)."""
     sys.path.insert(0, str(HERE))
     from mode_buildup_figures import (  # type: ignore[import-not-found]
-        ALTITUDE,
-        CONDITION,
-        OUTPUTS,
         PARAMETERS,
-        SPEED,
-        campaign,
+        fit_turbulent_step,
+        turbulent_step,
     )
-
-    from flexflight import build_system, catalog, trim
-    from flexflight.assembly.options import ModeSelection, ModeTreatment
-    from flexflight.identify.structures.aircraft_model import AircraftModel, read_derivatives
-    from flexflight.identify.time_domain.extended_filter import (
-        GustShaping,
-        estimate_filter_error_nonlinear,
-    )
-    from flexflight.identify.time_domain.output_error import estimate_output_error
 
     begin = time.perf_counter()
-    aircraft = catalog.load("waszak-schmidt")
-    truth_system = build_system(aircraft)
-    truth = read_derivatives(truth_system, PARAMETERS)
-    records = campaign(truth_system, trim(truth_system, CONDITION), gusts=True)
-    selection = ModeSelection(ModeTreatment.OFF, {"mode1": ModeTreatment.QUASI_STATIC})
-    system = build_system(aircraft, None, selection)
-    model = AircraftModel(
-        system, trim(system, CONDITION).point, PARAMETERS, ("elevator",), OUTPUTS, compiled=True
-    )
-    oe = estimate_output_error(model, records, max_iterations=20).require_converged()
-    fe = estimate_filter_error_nonlinear(
+    model, records, truth = turbulent_step()
+    oe, fe = fit_turbulent_step(
         model,
         records,
-        oe.estimate,
-        process_noise_inputs=["gust_u", "gust_w"],
-        gusts=GustShaping.dryden(SPEED, ALTITUDE),
-        max_iterations=15,
         progress=lambda i, j: print(f"filter error iteration {i}: J = {j:.2f}", flush=True),
     )
+    oe.require_converged()
     shown = records[0]
     return {
         "case": "seed 000 campaign in light Dryden turbulence, +qs mode1 step",
         "parameters": list(PARAMETERS),
-        "truth": [truth[n] for n in PARAMETERS],
+        "truth": truth.tolist(),
         "output_error": {
             "estimate": oe.estimate.tolist(),
             "cramer_rao": oe.cramer_rao.tolist(),

@@ -65,43 +65,16 @@ def realization(index: int) -> dict[str, Any]:
     sys.path.insert(0, str(HERE))
     from mode_buildup_figures import (  # type: ignore[import-not-found]
         ALTITUDE,
-        CONDITION,
-        OUTPUTS,
-        PARAMETERS,
-        SPEED,
-        campaign,
+        fit_turbulent_step,
+        turbulent_step,
     )
 
-    from flexflight import build_system, catalog, trim
-    from flexflight.assembly.options import ModeSelection, ModeTreatment
     from flexflight.core.turbulence import turbulence_parameters
-    from flexflight.identify.structures.aircraft_model import AircraftModel, read_derivatives
-    from flexflight.identify.time_domain.extended_filter import (
-        GustShaping,
-        estimate_filter_error_nonlinear,
-    )
-    from flexflight.identify.time_domain.output_error import estimate_output_error
 
     begin = time.perf_counter()
-    aircraft = catalog.load("waszak-schmidt")
-    truth_system = build_system(aircraft)
-    truth = np.array(list(read_derivatives(truth_system, PARAMETERS).values()))
     drawn = seeds(index)
-    records = campaign(truth_system, trim(truth_system, CONDITION), True, drawn)
-    selection = ModeSelection(ModeTreatment.OFF, {"mode1": ModeTreatment.QUASI_STATIC})
-    system = build_system(aircraft, None, selection)
-    model = AircraftModel(
-        system, trim(system, CONDITION).point, PARAMETERS, ("elevator",), OUTPUTS, compiled=True
-    )
-    oe = estimate_output_error(model, records, max_iterations=20)
-    fe = estimate_filter_error_nonlinear(
-        model,
-        records,
-        oe.estimate,
-        process_noise_inputs=["gust_u", "gust_w"],
-        gusts=GustShaping.dryden(SPEED, ALTITUDE),
-        max_iterations=15,
-    )
+    model, records, truth = turbulent_step(drawn)
+    oe, fe = fit_turbulent_step(model, records)
     intensity = turbulence_parameters(ALTITUDE, "light", "dryden")[0][[0, 2]]
     return {
         "index": index,

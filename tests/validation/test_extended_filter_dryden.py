@@ -53,15 +53,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from flexflight import build_system, catalog, trim
-from flexflight.assembly.options import ModeSelection, ModeTreatment
 from flexflight.core.turbulence import turbulence_parameters
-from flexflight.identify.structures.aircraft_model import AircraftModel, read_derivatives
-from flexflight.identify.time_domain.extended_filter import (
-    GustShaping,
-    estimate_filter_error_nonlinear,
-)
-from flexflight.identify.time_domain.output_error import estimate_output_error
 
 EXAMPLES = Path(__file__).parents[2] / "docs" / "examples"
 
@@ -71,31 +63,13 @@ def test_dryden_filter_error_on_the_turbulent_buildup_as_its_monte_carlo() -> No
     sys.path.insert(0, str(EXAMPLES))
     from mode_buildup_figures import (  # type: ignore[import-not-found]
         ALTITUDE,
-        CONDITION,
-        OUTPUTS,
         PARAMETERS,
-        SPEED,
-        campaign,
+        fit_turbulent_step,
+        turbulent_step,
     )
 
-    aircraft = catalog.load("waszak-schmidt")
-    truth_system = build_system(aircraft)
-    truth = read_derivatives(truth_system, PARAMETERS)
-    records = campaign(truth_system, trim(truth_system, CONDITION), gusts=True)
-    selection = ModeSelection(ModeTreatment.OFF, {"mode1": ModeTreatment.QUASI_STATIC})
-    system = build_system(aircraft, None, selection)
-    point = trim(system, CONDITION).point
-    model = AircraftModel(system, point, PARAMETERS, ("elevator",), OUTPUTS, compiled=True)
-    oe = estimate_output_error(model, records, max_iterations=20)
-    fe = estimate_filter_error_nonlinear(
-        model,
-        records,
-        oe.estimate,
-        process_noise_inputs=["gust_u", "gust_w"],
-        gusts=GustShaping.dryden(SPEED, ALTITUDE),
-        max_iterations=15,
-    )
-    values = np.array([truth[n] for n in PARAMETERS])
+    model, records, values = turbulent_step()
+    oe, fe = fit_turbulent_step(model, records)
     off = (fe.estimate - values) / fe.cramer_rao_corrected
     reached = dict(zip(PARAMETERS, off.round(2), strict=True))
     assert fe.converged, fe.message
