@@ -67,7 +67,7 @@ LANES = 16
 _WIDTH = 1  # lanes of the kernels, a compile-time constant of each build (_compiled)
 _KERNELS: list[Callable[..., Any]] = []
 _prange = range  # numba.prange in the namespace of the compiled kernels
-_ALLOCATING = frozenset({"_derivative_batch", "_outputs_batch", "_rk4_batch"})
+_ALLOCATING = frozenset({"_rows_batch", "_rk4_batch"})
 """The kernels that allocate arrays (numba's runtime; see :func:`_compiled`)."""
 
 
@@ -937,37 +937,19 @@ def _sample_outputs(
 
 
 @_kernel
-def _derivative_batch(
-    p: CompiledParameters, x: FloatArray, u: FloatArray, out: FloatArray, status: IntArray
+def _rows_batch(
+    p: CompiledParameters,
+    x: FloatArray,
+    u: FloatArray,
+    out: FloatArray,
+    status: IntArray,
+    columns: IntArray,
+    y: FloatArray,
 ) -> None:
-    """Derivatives of states ``x`` [k, n_x] at ``u`` [k, n_u] into ``out``, status per state;
-    ``k`` a multiple of the width."""
-    n_x, n_u = x.shape[1], u.shape[1]
-    n_work, n_scratch, n_iscratch = _workspace_sizes(p)
-    work = np.empty((n_work, _WIDTH))
-    scratch = np.empty(n_scratch)
-    iscratch = np.empty(n_iscratch, dtype=np.int64)
-    lanes_x = np.empty((n_x, _WIDTH))
-    lanes_u = np.empty((n_u, _WIDTH))
-    lanes_out = np.empty((n_x, _WIDTH))
-    lanes_status = np.empty(_WIDTH, dtype=np.int64)
-    for first in range(0, x.shape[0], _WIDTH):
-        for j in range(_WIDTH):
-            lanes_x[:, j] = x[first + j]
-            lanes_u[:, j] = u[first + j]
-        _derivative_lanes(p, lanes_x, lanes_u, lanes_out, work, scratch, iscratch, lanes_status)
-        for j in range(_WIDTH):
-            out[first + j] = lanes_out[:, j]
-            status[first + j] = lanes_status[j]
-
-
-@_kernel
-def _outputs_batch(
-    p: CompiledParameters, x: FloatArray, u: FloatArray, columns: IntArray, y: FloatArray
-) -> None:
-    """Outputs ``columns`` [n_c] of the states ``x`` [k, n_x] at ``u`` [k, n_u] into ``y``
-    [k, n_c], each row on its own (its derivative, then :func:`_outputs_lanes`), the rows as
-    the lanes (the lanes past the last row repeat it; their outputs are dropped)."""
+    """Each row of the states ``x`` [k, n_x] at ``u`` [k, n_u] on its own, the rows as the
+    lanes (the lanes past the last row repeat it; their results are dropped): unless empty,
+    its derivative into ``out`` [k, n_x] and envelope status into ``status`` [k], and its
+    outputs ``columns`` [n_c] (:func:`_outputs_lanes`) into ``y`` [k, n_c]."""
     count, n_x = x.shape
     n_u = u.shape[1]
     n_work, n_scratch, n_iscratch = _workspace_sizes(p)
@@ -987,10 +969,17 @@ def _outputs_batch(
             for i in range(n_u):
                 lanes_u[i, j] = u[row, i]
         _derivative_lanes(p, lanes_x, lanes_u, lanes_out, work, scratch, iscratch, lanes_status)
-        _outputs_lanes(p, lanes_x, lanes_out, work, lanes_y)
-        for j in range(min(_WIDTH, count - first)):
-            for i in range(columns.size):
-                y[first + j, i] = lanes_y[columns[i], j]
+        filled = min(_WIDTH, count - first)
+        if out.shape[0]:
+            for j in range(filled):
+                for i in range(n_x):
+                    out[first + j, i] = lanes_out[i, j]
+                status[first + j] = lanes_status[j]
+        if y.shape[0]:
+            _outputs_lanes(p, lanes_x, lanes_out, work, lanes_y)
+            for j in range(filled):
+                for i in range(columns.size):
+                    y[first + j, i] = lanes_y[columns[i], j]
 
 
 @_kernel
@@ -1152,7 +1141,8 @@ def derivative_compiled(p: CompiledParameters, x: object, u: object) -> FloatArr
         )
     out = np.empty_like(x_array)
     status = np.empty(x_array.shape[0], dtype=np.int64)
-    kernels._derivative_batch(p, x_array, u_array, out, status)
+    no_outputs = np.empty((0, 0))
+    kernels._rows_batch(p, x_array, u_array, out, status, np.empty(0, dtype=np.int64), no_outputs)
     bad = np.flatnonzero(status != INSIDE)
     if bad.size:
         raise envelope_error(int(status[bad[0]]), f"batch element {bad[0]}", x_array[bad[0]])
@@ -1364,10 +1354,12 @@ def _sample_lanes(
     count = states.shape[0] * states.shape[1]
     rows = y.view()
     rows.shape = (count, columns.size)  # a view (an error, never a copy, were y strided)
-    _compiled(LANES)._outputs_batch(
+    _compiled(LANES)._rows_batch(
         p,
         states.reshape(count, states.shape[2]),
         inputs.reshape(count, inputs.shape[2]),
+        np.empty((0, states.shape[2])),
+        np.empty(0, dtype=np.int64),
         columns,
         rows,
     )
