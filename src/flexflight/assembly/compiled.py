@@ -919,11 +919,13 @@ def _sample_outputs(
     first: int,
     columns: IntArray,
     every: bool,
+    stored: int,
 ) -> None:
-    """:func:`_outputs_lanes` of the lanes ``x``: outputs ``columns`` [n_c] into rows
-    ``first ...`` of ``sample`` [k, n_c] (one time sample). With ``every`` (``columns`` is
-    0 ... n_y − 1) one lane writes them there directly (its row, transposed, is a [n_y, 1]
-    view); otherwise they pass through ``y`` [n_y, lanes]."""
+    """:func:`_outputs_lanes` of the lanes ``x``: outputs ``columns`` [n_c] of the first
+    ``stored`` lanes into rows ``first ...`` of ``sample`` [k, n_c] (one time sample, or the
+    rows of :func:`_rows_batch`). With ``every`` (``columns`` is 0 ... n_y − 1) one lane
+    writes them there directly (its row, transposed, is a [n_y, 1] view); otherwise they pass
+    through ``y`` [n_y, lanes]."""
     # _WIDTH is a compile-time constant: numba drops this branch from builds of several lanes
     # (so they do not compile the outputs for a [n_y, 1] view), which it cannot with ``and``
     if _WIDTH == 1:  # noqa: SIM102
@@ -931,7 +933,7 @@ def _sample_outputs(
             _outputs_lanes(p, x, out, work, sample[first : first + 1].T)
             return
     _outputs_lanes(p, x, out, work, y)
-    for j in range(_WIDTH):
+    for j in range(stored):
         for i in range(columns.size):
             sample[first + j, i] = y[columns[i], j]
 
@@ -976,10 +978,7 @@ def _rows_batch(
                     out[first + j, i] = lanes_out[i, j]
                 status[first + j] = lanes_status[j]
         if y.shape[0]:
-            _outputs_lanes(p, lanes_x, lanes_out, work, lanes_y)
-            for j in range(filled):
-                for i in range(columns.size):
-                    y[first + j, i] = lanes_y[columns[i], j]
+            _sample_outputs(p, lanes_x, lanes_out, work, lanes_y, y, first, columns, False, filled)
 
 
 @_kernel
@@ -1044,7 +1043,7 @@ def _rk4_batch(
             if n == n_t - 1:  # the last sample: its outputs only
                 if with_outputs:
                     _derivative_lanes(p, x, u_start, slopes[0], work, scratch, iscratch, status)
-                    _sample_outputs(p, x, slopes[0], work, y, outputs[n], first, columns, every)
+                    _sample_outputs(p, x, slopes[0], work, y, outputs[n], first, columns, every, m)
                 break
             dt = times[n + 1] - times[n]
             half = dt / 2
@@ -1064,7 +1063,9 @@ def _rk4_batch(
                 u_stage = u_start if s == 0 else (u_mid if s < 3 else u_end)
                 _derivative_lanes(p, stage, u_stage, slopes[s], work, scratch, iscratch, status)
                 if s == 0 and with_outputs:
-                    _sample_outputs(p, stage, slopes[0], work, y, outputs[n], first, columns, every)
+                    _sample_outputs(
+                        p, stage, slopes[0], work, y, outputs[n], first, columns, every, m
+                    )
                 for j in range(m):
                     if status[j] != INSIDE and failed[first + j] == INSIDE:
                         failed[first + j] = status[j]
