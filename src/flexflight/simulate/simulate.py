@@ -12,7 +12,7 @@ from __future__ import annotations
 import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 import scipy.integrate
@@ -42,7 +42,7 @@ Progress = Callable[[float], None]
 
 @dataclass(frozen=True)
 class RK4:
-    """Deterministic fixed-step classical Runge-Kutta, inputs held over each step.
+    """Deterministic fixed-step classical Runge-Kutta.
 
     Parameters
     ----------
@@ -51,14 +51,26 @@ class RK4:
     compiled
         Integrate with the numba kernel of :mod:`flexflight.assembly.compiled`
         (needs ``flexflight[fast]``); equal to the numpy path to round-off.
+    input_hold
+        ``"zero-order"``: each step holds the input of its first sample (a digital command
+        updated at the step). ``"linear"``: inputs interpolated linearly between the samples
+        (the mid-step stages see the mean of the step's two samples, the last stage the next
+        sample), the model of a continuous input recorded at the step; what
+        :class:`~flexflight.identify.structures.aircraft_model.AircraftModel` assumes of a
+        flight record by default.
     """
 
     step: float = 0.005
     compiled: bool = False
+    input_hold: Literal["zero-order", "linear"] = "zero-order"
 
     def __post_init__(self) -> None:
         if not self.step > 0:
             raise ModelError(f"RK4 step must be positive [s], got {self.step}")
+        if self.input_hold not in ("zero-order", "linear"):
+            raise ModelError(
+                f"RK4 input_hold: expected 'zero-order' or 'linear', got {self.input_hold!r}"
+            )
 
 
 @dataclass(frozen=True)
@@ -127,11 +139,12 @@ def simulate(
     stop: str | None = None
     if isinstance(method, RK4):
         _check_step(system, method.step)
+        linear = method.input_hold == "linear"
         if method.compiled:
-            integrator = _compiled_integrator(system, columns)
+            integrator = _compiled_integrator(system, columns, linear)
             n_outputs: int | None = len(system.outputs) if columns is None else len(columns)
         else:
-            integrator, n_outputs = _numpy_integrator(system), None
+            integrator, n_outputs = _numpy_integrator(system, linear), None
         states, values, stop = _with_progress(integrator, times, x0, commands, progress, n_outputs)
     else:
         states, values = _adaptive(system, times, x0, commands, method), None
@@ -281,7 +294,7 @@ evaluate them in their step loop), the outputs into it; both are views into the 
 the whole run, so that no chunk is copied."""
 
 
-def _numpy_integrator(system: System) -> Integrator:
+def _numpy_integrator(system: System, linear_inputs: bool) -> Integrator:
     def integrate(
         times: FloatArray,
         x0: FloatArray,
@@ -289,12 +302,15 @@ def _numpy_integrator(system: System) -> Integrator:
         states: FloatArray,
         outputs: FloatArray | None,
     ) -> None:
-        states[...] = rk4(system.rhs, times, x0, commands)
+        middle = 0.5 * (commands[:-1] + commands[1:]) if linear_inputs else None
+        states[...] = rk4(system.rhs, times, x0, commands, midpoint_inputs=middle)
 
     return integrate
 
 
-def _compiled_integrator(system: System, columns: list[int] | None = None) -> Integrator:
+def _compiled_integrator(
+    system: System, columns: list[int] | None, linear_inputs: bool
+) -> Integrator:
     # numba only on first use
     from flexflight.assembly.compiled import (
         compiled_parameters,
@@ -312,10 +328,10 @@ def _compiled_integrator(system: System, columns: list[int] | None = None) -> In
         outputs: FloatArray | None,
     ) -> None:
         if outputs is None:
-            rk4_compiled(params, times, x0, commands, out=states)
+            rk4_compiled(params, times, x0, commands, linear_inputs, out=states)
         else:
             rk4_outputs_compiled(
-                params, times, x0, commands, out=(states, outputs), columns=columns
+                params, times, x0, commands, linear_inputs, out=(states, outputs), columns=columns
             )
 
     return integrate

@@ -44,6 +44,30 @@ def test_rk4_converges_to_the_adaptive_solution(trimmed):
     assert errors[0] / errors[1] > 10.0  # fourth order: halving the step divides the error by ~16
 
 
+@pytest.mark.parametrize("compiled", [False, True], ids=["numpy", "compiled"])
+def test_linear_input_hold_integrates_the_interpolated_input(trimmed, compiled):
+    """A 2 Hz elevator sine sampled at 10 ms: the adaptive solver integrates its linear
+    interpolation; RK4 with ``input_hold="linear"`` sees that same input at every stage (its
+    error is RK4's own, O(dt^4)), the zero-order hold a staircase that lags by dt/2."""
+    system, tp = trimmed
+    inputs = {"elevator": lambda t: 0.01 * np.sin(2 * np.pi * 2.0 * t)}
+    reference = simulate(
+        system, tp, 2.0, inputs, method=Adaptive(sample=0.01, rtol=1e-11, atol=1e-12)
+    )
+    errors = {}
+    for hold in ("zero-order", "linear"):
+        run = simulate(system, tp, 2.0, inputs, method=RK4(0.01, compiled, hold))
+        errors[hold] = np.max(np.abs(run.signal("q") - reference.signal("q")))
+    assert errors["linear"] < 0.01 * errors["zero-order"]
+
+
+def test_an_unknown_input_hold_is_a_one_line_error():
+    with pytest.raises(
+        ModelError, match="input_hold: expected 'zero-order' or 'linear', got 'cubic'"
+    ):
+        RK4(input_hold="cubic")  # type: ignore[arg-type]
+
+
 def test_small_response_matches_the_linear_model(trimmed):
     system, tp = trimmed
     lin = linearize(system, tp, check=False).select(inputs=["elevator"], outputs=["q", "nz_pilot"])
