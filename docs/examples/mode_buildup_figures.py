@@ -78,7 +78,9 @@ def record(
         # numbers), a process-measurement noise correlation no real flight has.
         gust = turbulence(times, SPEED, ALTITUDE, "light", seed=turbulence_seed)
         inputs |= {k: gust[k] for k in ("gust_u", "gust_w")}
-    history = simulate(truth, point, DURATION, inputs, method=RK4(FINE), limits=False)
+    history = simulate(
+        truth, point, DURATION, inputs, method=RK4(FINE, input_hold="linear"), limits=False
+    )
     kept = np.arange(0, times.size, round(SAMPLE / FINE))
     outputs = np.column_stack([history.signal(o)[kept] for o in OUTPUTS])
     outputs += np.random.default_rng(seed).normal(0.0, 1.0, outputs.shape) * NOISE
@@ -134,8 +136,9 @@ def fit_turbulent_step(
     progress: Callable[[int, float], None] | None = None,
 ) -> tuple[OutputErrorResult, FilterErrorResult]:
     """Output error from ``model.start`` (20 iterations at most), then the Dryden filter
-    error from its estimate (15 at most), the gust intensities of u and w estimated: the
-    fit of the docs, the validation test, the bench and the Monte Carlo."""
+    error from its estimate (15 at most), one gust intensity for u and w estimated (the
+    Dryden turbulence at 3000 m is isotropic): the fit of the docs, the validation test,
+    the bench and the Monte Carlo."""
     oe = estimate_output_error(model, records, max_iterations=20)
     fe = estimate_filter_error_nonlinear(
         model,
@@ -143,6 +146,7 @@ def fit_turbulent_step(
         oe.estimate,
         process_noise_inputs=["gust_u", "gust_w"],
         gusts=GustShaping.dryden(SPEED, ALTITUDE),
+        shared_intensity=True,
         max_iterations=15,
         progress=progress,
     )

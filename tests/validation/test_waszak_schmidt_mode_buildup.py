@@ -4,12 +4,14 @@ feedback, and including the elastic mode that matters removes that bias.
 Source: seed 000 §III.D–E (Figs 4–6; "some feedback from the local flexible motion of the
 structure to the global 6-DOF dynamics might be blurred into the identified 6-DOF-related
 aerodynamic parameter set"), and the shared notes §2.10. Truth: the Waszak–Schmidt catalog
-aircraft with all four modes dynamic, simulated at 150 m/s and 3000 m with RK4 at 5 ms;
+aircraft with all four modes dynamic, simulated at 150 m/s and 3000 m with RK4 at 5 ms, the
+surface position interpolated linearly between its samples (as the model reads a record);
 two 6 s records at 50 Hz (3-2-1-1 and doublet of 1.5° elevator) through a first-order
 actuator (τ = 0.05 s) whose surface position is the measured input; white sensor noise on
 q, θ, n_z and α. No turbulence: unmeasured turbulence is process noise that output error
-cannot separate from the derivatives (filter error exists for linear models only; the docs
-page ``flexible-identification.md`` shows that bias with light Dryden turbulence). Estimated:
+cannot separate from the derivatives (the docs page ``flexible-identification.md`` shows that
+bias with light Dryden turbulence, and the filter error that removes it,
+``test_extended_filter_dryden.py``). Estimated:
 CZα, Cmα, Cmq, Cmδe, started 20 % off the truth. Steps: rigid, + quasi-static mode1,
 + dynamic mode1 (modes 2–4 stay off in the model).
 
@@ -18,12 +20,12 @@ Quantities and tolerances:
 * rigid step: Cmα and Cmδe lie more than 10 Cramér–Rao bounds from the truth. The bias is
   physical, not statistical — the quasi-static first bending mode changes the effective pitch
   stiffness and control power by a few per cent while the bounds are a fraction of a per cent
-  (measured: 44 and 15 bounds; 10 leaves margin for the noise realization).
+  (measured: 43 and 14 bounds; 10 leaves margin for the noise realization).
 * + quasi-static and + dynamic mode1: every derivative within 4 bounds of the truth. Not 2–3
   bounds: modes 2–4 of the truth are still missing and the CR bounds of output error are
-  optimistic (measured: at most 2.3 bounds at + quasi-static mode1).
+  optimistic (measured: at most 1.9 bounds, Cmα at + dynamic mode1).
 * cost (regression, self-generated): J of every step within 15 of the rigid one (measured:
-  +6.4 at + quasi-static mode1 and +2.0 at + dynamic mode1, of |J| ≈ 14 270). This is seed
+  +4.6 at + quasi-static mode1 and −0.5 at + dynamic mode1, of |J| ≈ 14 260). This is seed
   000's remark that the best mathematical match may carry physically wrong derivatives: the
   12.6 rad/s mode is above the maneuvers' band, so the rigid derivatives absorb its
   quasi-static effect and fit as well; only the known truth shows the bias. J need not fall
@@ -65,7 +67,12 @@ def _record(
     decay = np.exp(-FINE / ACTUATOR_LAG)
     position = lfilter([1 - decay], [1, -decay], command)
     history = simulate(
-        truth_system, point, DURATION, {"elevator": position}, method=RK4(FINE), limits=False
+        truth_system,
+        point,
+        DURATION,
+        {"elevator": position},
+        method=RK4(FINE, input_hold="linear"),
+        limits=False,
     )
     kept = np.arange(0, times.size, round(SAMPLE / FINE))
     rng = np.random.default_rng(seed)
@@ -131,7 +138,7 @@ def test_with_the_first_mode_the_derivatives_meet_the_truth(
 def test_the_cost_does_not_tell_the_biased_rigid_model_apart(
     campaign: tuple[BuildupResult, dict[str, float]],
 ) -> None:
-    """Regression (measured |ΔJ| ≤ 6.4 of |J| ≈ 14 270): the fit cannot expose the bias."""
+    """Regression (measured |ΔJ| ≤ 4.6 of |J| ≈ 14 260): the fit cannot expose the bias."""
     result, _ = campaign
     costs = np.array([s.cost for s in result.steps])
     assert np.all(np.abs(costs - costs[0]) < 15.0), costs

@@ -69,7 +69,7 @@ def buildup(
         str | None,
         typer.Option(
             help="unmeasured disturbance inputs (e.g. gust_u,gust_w): filter error, their "
-            "intensities estimated, instead of output error (numpy RK4)"
+            "intensities estimated, instead of output error"
         ),
     ] = None,
     gust_model: Annotated[
@@ -79,6 +79,14 @@ def buildup(
             "forming filters at the flight condition, their states filtered) or 'white'"
         ),
     ] = "dryden",
+    gust_intensity: Annotated[
+        str | None,
+        typer.Option(
+            help="with --process-noise: 'shared' (one intensity, the gusts in the Dryden "
+            "model's ratios: σ_u = σ_w above 2000 ft; the default with --gust-model dryden) "
+            "or 'per-input' (one each; the default with white)"
+        ),
+    ] = None,
     mass_case: MassCase = None,
     speed: Speed = None,
     altitude: Altitude = None,
@@ -107,6 +115,7 @@ def buildup(
         )
     if gust_model not in ("dryden", "white"):
         raise FlexflightError(f"--gust-model {gust_model!r}: expected 'dryden' or 'white'")
+    shared = _shared_intensity(gust_intensity, gust_model)
     if not 0 <= dynamic <= len(mode_names):
         raise FlexflightError(f"--dynamic {dynamic}: expected 0 to {len(mode_names)}")
     condition = level_condition(
@@ -132,6 +141,7 @@ def buildup(
         compiled=compiled,
         process_noise_inputs=names(process_noise, "--process-noise") if process_noise else (),
         gust_model="dryden" if gust_model == "dryden" else "white",
+        shared_intensity=shared,
         progress=lambda message: error_console.print(message),
     )
     summary = _summary(result)
@@ -145,6 +155,19 @@ def buildup(
         emit(summary)
         return
     console.print(result.table(), soft_wrap=True)  # a markdown table: one line per row
+
+
+def _shared_intensity(choice: str | None, gust_model: str) -> bool:
+    """``--gust-intensity``: one shared intensity (True) or one per input."""
+    if choice is None:
+        return gust_model == "dryden"
+    if choice not in ("shared", "per-input"):
+        raise FlexflightError(f"--gust-intensity {choice!r}: expected 'shared' or 'per-input'")
+    if choice == "shared" and gust_model != "dryden":
+        raise FlexflightError(
+            "--gust-intensity shared: needs --gust-model dryden (white noise has no ratios)"
+        )
+    return choice == "shared"
 
 
 def _summary(result: BuildupResult) -> dict[str, Any]:

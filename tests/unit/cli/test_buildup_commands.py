@@ -5,6 +5,7 @@ import json
 
 import numpy as np
 import pandas as pd
+import pytest
 from typer.testing import CliRunner
 
 from flexflight import RK4, TrimCondition, build_system, catalog, simulate, trim
@@ -58,14 +59,21 @@ def test_buildup_process_noise_must_be_an_unmeasured_system_input(tmp_path):
     assert "not record inputs ['elevator']" in str(bad.exception)
 
 
-def test_buildup_gust_model_must_be_dryden_or_white(tmp_path):
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [
+        (["--gust-model", "pink"], "--gust-model 'pink'"),
+        (["--gust-intensity", "both"], "--gust-intensity 'both': expected 'shared' or"),
+        (["--gust-model", "white", "--gust-intensity", "shared"], "needs --gust-model dryden"),
+    ],
+)
+def test_buildup_gust_options_are_checked(tmp_path, options, message):
     times = np.arange(0.0, 1.0 + 0.01, 0.02)
     log = tmp_path / "ws.csv"
     pd.DataFrame({"time": times, "elevator": 0.0 * times, "q": 0.0 * times}).to_csv(log)
     bad = runner.invoke(
         app,
         ["buildup", "waszak-schmidt", str(log), "--input", "elevator", "--output", "q",
-         "--parameters", "Cm:q", "--modes", "mode1", "--process-noise", "gust_w",
-         "--gust-model", "pink"],
+         "--parameters", "Cm:q", "--modes", "mode1", "--process-noise", "gust_w", *options],
     )  # fmt: skip
-    assert bad.exception is not None and "--gust-model 'pink'" in str(bad.exception)
+    assert bad.exception is not None and message in str(bad.exception)

@@ -54,7 +54,7 @@ process-noise inputs K = 0 and B = R: the estimate is the output-error estimate.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Literal
 
 import numpy as np
@@ -101,17 +101,28 @@ class GustShaping:
         True airspeed V [m/s] (Taylor's hypothesis: τ = L/V).
     scale_lengths
         Gust input (``gust_u``, ``gust_v``, ``gust_w``) → MIL-HDBK-1797 scale length L [m].
+    intensity_ratios
+        Gust input → its rms intensity over that of ``gust_w`` in the turbulence model, the
+        ratios of one shared intensity (``shared_intensity=True`` of
+        :func:`estimate_filter_error_nonlinear`); empty: none.
     """
 
     speed: float
     scale_lengths: Mapping[str, float]
+    intensity_ratios: Mapping[str, float] = field(default_factory=dict)
 
     @classmethod
     def dryden(cls, speed: float, altitude: float) -> GustShaping:
-        """The MIL-HDBK-1797 Dryden scale lengths at ``altitude`` [m] (they do not depend on
-        the severity) for the airspeed ``speed`` [m/s]."""
-        _, lengths = turbulence_parameters(altitude, "light", "dryden")
-        return cls(speed, dict(zip(GUST_AXES, (float(v) for v in lengths), strict=True)))
+        """The MIL-HDBK-1797 Dryden filters at ``altitude`` [m] for the airspeed ``speed``
+        [m/s]: the scale lengths (they do not depend on the severity) and the intensity
+        ratios σ/σ_w (1 above 2000 ft, where the turbulence is isotropic; below 1000 ft
+        1/(0.177 + 0.000823 h)^0.4 for u and v; in between those of light turbulence)."""
+        sigmas, lengths = turbulence_parameters(altitude, "light", "dryden")
+        return cls(
+            speed,
+            dict(zip(GUST_AXES, (float(v) for v in lengths), strict=True)),
+            dict(zip(GUST_AXES, (float(v / sigmas[2]) for v in sigmas), strict=True)),
+        )
 
     def state_names(self, inputs: Sequence[str]) -> tuple[str, ...]:
         """Forming-filter state names (``gust_u[1]``, ``gust_w[1]``, ``gust_w[2]`` ...)."""
@@ -491,6 +502,7 @@ def estimate_filter_error_nonlinear(
     process_noise_inputs: Sequence[str],
     process_noise_start: ArrayLike | None = None,
     gusts: GustShaping | None = None,
+    shared_intensity: bool = False,
     fitted_outputs: Sequence[str] | None = None,
     free_initial: PerManeuver = (),
     biases: bool | PerManeuver = True,
@@ -518,6 +530,13 @@ def estimate_filter_error_nonlinear(
         Dryden forming filters of the noise inputs (coloured gusts, module doc; e.g.
         ``GustShaping.dryden(V, h)``): σ is then the rms gust and the forming-filter states
         at each start are free initial states. None: white, sample-held noise.
+    shared_intensity
+        With ``gusts``: estimate one intensity σ_w for all the gust inputs, each carrying it
+        in the turbulence model's ratio (``gusts.intensity_ratios``; σ_u = σ_v = σ_w above
+        2000 ft). A few seconds of flight hold little information on σ_u (the u gust
+        reaches the outputs mainly through the dynamic pressure in n_z, at the level of
+        the n_z noise): estimated alone it can fall to the stationary point σ_u = 0, with
+        C_Zα taking over its effect. ``process_noise_start`` then holds one value.
     fitted_outputs, free_initial, biases, method, max_iterations, tolerance, progress
         As :func:`~flexflight.identify.time_domain.output_error.estimate_output_error`.
     """
@@ -531,6 +550,17 @@ def estimate_filter_error_nonlinear(
             f"{LABEL}: process_noise_inputs {list(noise)} must be distinct system inputs "
             f"{list(signals)} that are not record inputs {list(model.inputs)}"
         )
+    if shared_intensity and gusts is None:
+        raise IdentificationError(f"{LABEL}: shared_intensity needs the gust model (gusts=...)")
+    ratios = None
+    if shared_intensity and gusts is not None:
+        missing = [n for n in noise if n not in gusts.intensity_ratios]
+        if missing:
+            raise IdentificationError(
+                f"{LABEL}: shared_intensity: the gust model has no intensity ratio for "
+                f"{missing}; expected gust inputs of {sorted(gusts.intensity_ratios)}"
+            )
+        ratios = {n: gusts.intensity_ratios[n] for n in noise}
     measured: ParameterizedModel = model
     if gusts is not None:
         measured = GustStartModel(model, noise, gusts)
@@ -551,4 +581,5 @@ def estimate_filter_error_nonlinear(
         max_iterations=max_iterations,
         tolerance=tolerance,
         progress=progress,
+        shared_intensity=ratios,
     )

@@ -173,7 +173,8 @@ class FilterErrorResult(TimeDomainEstimate):
         ``cramer_rao`` stays the conventional bound sqrt(diag F⁻¹).
     process_noise, process_noise_cramer_rao, process_noise_cramer_rao_corrected
         σ̂ (standard deviation of the sample-held disturbance, ≥ 0; with Dryden forming
-        filters the rms gust) and its conventional and corrected bounds [input units], (n_w,).
+        filters the rms gust) and its conventional and corrected bounds [input units], (n_w,),
+        per input (with a shared intensity each input's ratio times the shared σ̂ and bound).
     negative_corrected_variance
         θ and σ names whose corrected variance came out negative (no corrected bound).
     measurement_noise
@@ -362,13 +363,14 @@ class _FilterObjective:
         self,
         dynamics: FilterDynamics,
         problem: MeasurementProblem,
-        n_noise: int,
+        intensity: FloatArray,
         layout: UnknownLayout,
         variance: FloatArray,
     ) -> None:
         self.dynamics = dynamics
         self.problem = problem
-        self.n_noise = n_noise
+        self.intensity = intensity
+        self.n_noise = intensity.shape[1]
         self.layout = layout
         self.n_params = len(problem.model.parameter_names)
         self.variance = variance
@@ -377,12 +379,14 @@ class _FilterObjective:
         self._reference = np.zeros(len(problem.records))
 
     def rows(self, p: FloatArray, m: int, local: FloatArray) -> _Pass:
-        """Filter pass of maneuver m for local vectors [θ, σ, free x̂_0, b], shape (b, n_loc)."""
+        """Filter pass of maneuver m for local vectors [θ, σ, free x̂_0, b], shape (b, n_loc)
+        (σ the estimated intensities, ``intensity`` @ σ those of the noise inputs)."""
         layout, problem = self.layout, self.problem
         n_p, n_w = self.n_params, self.n_noise
         free = list(layout.free[m])
         n_free = len(free)
-        theta, sigma = local[:, :n_p], local[:, n_p : n_p + n_w]
+        theta = local[:, :n_p]
+        sigma = local[:, n_p : n_p + n_w] @ self.intensity.T  # σ of each noise input
         x0 = np.broadcast_to(
             problem.base_initial[m], (local.shape[0], len(problem.base_initial[m]))
         )
@@ -551,6 +555,7 @@ def estimate_filter_error(
     *,
     process_noise_inputs: Sequence[str],
     process_noise_start: ArrayLike | None = None,
+    shared_intensity: Mapping[str, float] | None = None,
     fitted_outputs: Sequence[str] | None = None,
     free_initial: Sequence[str] = (),
     biases: bool = True,
@@ -576,6 +581,10 @@ def estimate_filter_error(
     process_noise_start
         σ0 [input units], (n_w,); None: ``PROCESS_NOISE_START`` times the σ whose stationary
         output scatter would equal the residuals at θ0 (smallest over the fitted outputs).
+    shared_intensity
+        Process-noise input → ratio: estimate one intensity σ (``sigma[shared]``), input j
+        carrying ratio_j·σ (e.g. gusts of known relative intensity); ``process_noise_start``
+        then holds that one σ0. None: one σ per input.
     fitted_outputs
         Outputs in the filter and the cost; None: all.
     free_initial
@@ -628,6 +637,7 @@ def estimate_filter_error(
         max_iterations=max_iterations,
         tolerance=tolerance,
         progress=progress,
+        shared_intensity=shared_intensity,
     )
 
 
@@ -642,6 +652,7 @@ def run_filter_error(
     max_iterations: int,
     tolerance: float,
     progress: Callable[[int, float], None] | None,
+    shared_intensity: Mapping[str, float] | None = None,
 ) -> FilterErrorResult:
     """The filter-error iteration for any :class:`FilterDynamics` (one mechanism).
 
@@ -657,9 +668,10 @@ def run_filter_error(
         Names of the process-noise inputs (σ order).
     process_noise_start
         σ0, or None for the default of :func:`estimate_filter_error`.
-    method, max_iterations, tolerance, progress
+    method, max_iterations, tolerance, progress, shared_intensity
         As :func:`estimate_filter_error`.
     """
+    intensity, sigma_names = _intensity_map(noise, shared_intensity)
     if method not in ("gauss-newton", "levenberg-marquardt"):
         raise IdentificationError(
             f"{LABEL}: method={method!r}; expected 'gauss-newton' or 'levenberg-marquardt'"
@@ -686,13 +698,13 @@ def run_filter_error(
     free0 = list(problem.layout.free[0])
     initial[free0] = output_start[problem.layout.start(0) : problem.layout.start(0) + len(free0)]
     linear = dynamics.linearization(0, theta0[None], initial[None])
-    sigma0 = _sigma_start(linear, noise, variance, process_noise_start)
-    layout = dataclasses.replace(problem.layout, n_theta=n_theta + len(noise))
+    sigma0 = _sigma_start(linear, noise, variance, process_noise_start, intensity)
+    layout = dataclasses.replace(problem.layout, n_theta=n_theta + len(sigma_names))
     p = np.concatenate([output_start[:n_theta], sigma0, output_start[n_theta:]])
     floor = 1e-14 * float(np.mean(variance) + 1e-300)
-    objective = _FilterObjective(dynamics, problem, len(noise), layout, np.maximum(variance, floor))
+    objective = _FilterObjective(dynamics, problem, intensity, layout, np.maximum(variance, floor))
     oe_names = unknown_names(problem)
-    names = oe_names[:n_theta] + [f"sigma[{n}]" for n in noise] + oe_names[n_theta:]
+    names = oe_names[:n_theta] + sigma_names + oe_names[n_theta:]
     run = minimize(objective, p, names, method, max_iterations, tolerance, progress)
     return _result(objective, run.estimate, noise, names, run, method)
 
@@ -706,19 +718,39 @@ def _without(record: ManeuverRecord, columns: Sequence[int]) -> ManeuverRecord:
     return dataclasses.replace(record, inputs=inputs)
 
 
+def _intensity_map(
+    noise: tuple[str, ...], shared: Mapping[str, float] | None
+) -> tuple[FloatArray, list[str]]:
+    """The map (n_w, n_σ) from the estimated intensities to those of the noise inputs, and
+    the names of the estimated ones: one per input, or one ``sigma[shared]`` that each input
+    carries in its ``shared`` ratio."""
+    if shared is None:
+        return np.eye(len(noise)), [f"sigma[{n}]" for n in noise]
+    ratios = {n: float(v) for n, v in shared.items()}
+    if set(ratios) != set(noise) or not all(np.isfinite(v) and v > 0 for v in ratios.values()):
+        raise IdentificationError(
+            f"{LABEL}: shared_intensity {ratios}; expected a positive ratio for each "
+            f"process-noise input {list(noise)}"
+        )
+    return np.array([[ratios[n]] for n in noise]), ["sigma[shared]"]
+
+
 def _sigma_start(
     linear: NoiseLinearization,
     noise: tuple[str, ...],
     variance: FloatArray,
     given: ArrayLike | None,
+    intensity: FloatArray,
 ) -> FloatArray:
-    """σ0: the given values, or a fraction of the σ that would explain the start residuals."""
+    """σ0 of the estimated intensities (``intensity`` maps them onto the inputs): the given
+    values, or a fraction of the σ that would explain the start residuals."""
     if given is not None:
         sigma = np.asarray(given, dtype=float)
-        if sigma.shape != (len(noise),) or not np.all(np.isfinite(sigma) & (sigma > 0)):
+        count = intensity.shape[1]
+        if sigma.shape != (count,) or not np.all(np.isfinite(sigma) & (sigma > 0)):
             raise IdentificationError(
                 f"{LABEL}: process_noise_start = {sigma.tolist()}; expected "
-                f"{len(noise)} positive values (σ = 0 is a stationary point of J)"
+                f"{count} positive values (σ = 0 is a stationary point of J)"
             )
         return sigma
     phi, c = linear.phi[0], linear.c[0]
@@ -735,7 +767,8 @@ def _sigma_start(
                 f"{LABEL}: process-noise input {name!r} does not reach the fitted outputs"
             )
         sigma[j] = PROCESS_NOISE_START * float(np.min(np.sqrt(variance[reach] / scatter[reach])))
-    return sigma
+    carried = intensity > 0
+    return np.array([np.min(sigma[rows] / intensity[rows, g]) for g, rows in enumerate(carried.T)])
 
 
 def _result(
@@ -776,9 +809,9 @@ def _result(
         cramer_rao=sigma[:n_theta],
         cramer_rao_corrected=corrected[:n_theta],
         process_noise_inputs=noise,
-        process_noise=np.abs(p[n_theta:n_model]),
-        process_noise_cramer_rao=sigma[n_theta:n_model],
-        process_noise_cramer_rao_corrected=corrected[n_theta:n_model],
+        process_noise=objective.intensity @ np.abs(p[n_theta:n_model]),
+        process_noise_cramer_rao=objective.intensity @ sigma[n_theta:n_model],
+        process_noise_cramer_rao_corrected=objective.intensity @ corrected[n_theta:n_model],
         negative_corrected_variance=tuple(names[i] for i in negative if i < n_model),
         measurement_noise=np.diag(objective.variance),
         constrained_outputs=objective.constrained,

@@ -186,6 +186,7 @@ def mode_buildup(
     tolerance: float = 1e-4,
     process_noise_inputs: Sequence[str] = (),
     gust_model: Literal["dryden", "white"] = "dryden",
+    shared_intensity: bool = False,
     progress: Callable[[str], None] | None = None,
 ) -> BuildupResult:
     """Seed 000's build-up: rigid, then quasi-static modes, then dynamic modes, one at a time.
@@ -228,6 +229,9 @@ def mode_buildup(
         ``"dryden"``: the noise inputs are coloured by the MIL-HDBK-1797 Dryden forming
         filters at ``condition``'s airspeed and altitude (their states in the filter, σ the rms
         gust); ``"white"``: white, sample-held noise.
+    shared_intensity
+        With ``"dryden"``: one intensity for all the gust inputs, in the Dryden model's
+        ratios (``estimate_filter_error_nonlinear(shared_intensity=True)``).
     progress
         Called with a one-line message before and after each step.
 
@@ -261,6 +265,7 @@ def mode_buildup(
                     if gust_model == "dryden"
                     else None
                 ),
+                shared_intensity=shared_intensity,
                 fitted_outputs=fitted,
                 max_iterations=max_iterations,
                 tolerance=tolerance,

@@ -142,3 +142,29 @@ def test_gust_states_in_the_predictor() -> None:
 def test_gust_filter_needs_gust_inputs() -> None:
     with pytest.raises(IdentificationError, match="no Dryden forming filter"):
         GustShaping.dryden(150.0, 3000.0).discrete(("elevator",), 0.02)
+
+
+def test_dryden_intensity_ratios_are_those_of_mil_hdbk_1797() -> None:
+    """MIL-HDBK-1797 (via ``turbulence_parameters``): isotropic above 2000 ft
+    (σ_u = σ_v = σ_w); below 1000 ft σ_u/σ_w = σ_v/σ_w = 1/(0.177 + 0.000823 h)^0.4, h in ft."""
+    high = GustShaping.dryden(150.0, 3000.0).intensity_ratios
+    assert high == pytest.approx({"gust_u": 1.0, "gust_v": 1.0, "gust_w": 1.0}, rel=1e-12)
+    h_ft = 200.0 / 0.3048
+    low = GustShaping.dryden(60.0, 200.0).intensity_ratios
+    expected = 1.0 / (0.177 + 0.000823 * h_ft) ** 0.4
+    assert low == pytest.approx({"gust_u": expected, "gust_v": expected, "gust_w": 1.0})
+
+
+def test_a_shared_intensity_needs_the_gust_model() -> None:
+    model = _model()
+    record = _record(model, model.start)
+    with pytest.raises(IdentificationError, match="shared_intensity needs the gust model"):
+        estimate_filter_error_nonlinear(
+            model, [record], process_noise_inputs=["gust_w"], shared_intensity=True
+        )
+    no_ratios = GustShaping(150.0, {"gust_w": 266.7})
+    with pytest.raises(IdentificationError, match="no intensity ratio for \\['gust_w'\\]"):
+        estimate_filter_error_nonlinear(
+            model, [record], process_noise_inputs=["gust_w"], gusts=no_ratios,
+            shared_intensity=True,
+        )  # fmt: skip

@@ -207,3 +207,28 @@ def test_parameters_entering_only_as_a_sum_are_named_unidentifiable() -> None:
     assert summary["unidentifiable"] == ["a", "b"] and summary["usable"] is False
     with pytest.raises(IdentificationError, match=r"\['a', 'b'\]"):
         fe.require_converged()
+
+
+def test_a_shared_intensity_is_a_reparameterization() -> None:
+    """One input carrying twice the shared σ: the ML estimate is invariant under σ = 2 σ_s,
+    so θ̂, the input's σ̂ and its bound equal those of the free σ (to the iteration's
+    tolerance, 0.01 bounds)."""
+    records = [gust_record(1), gust_record(2, name="m2")]
+    free = estimate_filter_error(gust_structure(), records, process_noise_inputs=["ag"])
+    shared = estimate_filter_error(
+        gust_structure(), records, process_noise_inputs=["ag"], shared_intensity={"ag": 2.0}
+    )
+    assert free.converged and shared.converged
+    np.testing.assert_allclose(shared.estimate, free.estimate, atol=0.01 * free.cramer_rao.min())
+    np.testing.assert_allclose(shared.process_noise, free.process_noise, rtol=0.01)
+    np.testing.assert_allclose(
+        shared.process_noise_cramer_rao, free.process_noise_cramer_rao, rtol=0.01
+    )
+
+
+def test_a_shared_intensity_needs_a_positive_ratio_per_input() -> None:
+    with pytest.raises(IdentificationError, match="expected a positive ratio for each"):
+        estimate_filter_error(
+            gust_structure(), [gust_record(1)], process_noise_inputs=["ag"],
+            shared_intensity={"ag": 0.0},
+        )  # fmt: skip
