@@ -1,16 +1,19 @@
 """Figures and numbers of docs/flexible-identification.md (seed 000's mode build-up).
 
-Run: ``OPENBLAS_NUM_THREADS=1 python docs/examples/mode_buildup_figures.py`` (about three
+Run: ``OPENBLAS_NUM_THREADS=1 python docs/examples/mode_buildup_figures.py`` (about five
 minutes on two cores). Writes into ``docs/figures/``: the parameter evolution over the build-up
-(seed 000 Fig. 5 analogue) without and with turbulence, and the residuals of the rigid and the
-final model; prints the tables of the page.
+(seed 000 Fig. 5 analogue) without and with turbulence (output error, and filter error), and
+the residuals of the rigid and the final model; prints the tables of the page.
 
-Truth: Waszak–Schmidt with all four modes dynamic, RK4 at 5 ms, 150 m/s at 3000 m; two 6 s
+Truth: Waszak–Schmidt with all four modes dynamic, RK4 at 5 ms (the surface position
+interpolated linearly between its samples), 150 m/s at 3000 m; two 6 s
 records at 50 Hz (3-2-1-1 and doublet of 1.5° elevator) through a first-order actuator
 (τ = 0.05 s, surface position measured), white noise on q, θ, n_z, α. Estimated: CZα, Cmα,
 Cmq, Cmδe from 20 % off the truth. Build-up: rigid, the four modes quasi-static one by one,
 then dynamic one by one. The same records with light Dryden turbulence (u and w gusts,
-unmeasured) go through rigid and + quasi-static mode1.
+unmeasured) go through rigid and + quasi-static mode1 by output error, and through the whole
+build-up by filter error (Dryden forming-filter states, one shared gust intensity), started
+from the rigid output-error estimate.
 """
 
 from __future__ import annotations
@@ -110,9 +113,11 @@ def campaign(
 
 def turbulent_step(
     seeds: tuple[tuple[int, int], tuple[int, int]] | None = None,
+    final: bool = False,
 ) -> tuple[AircraftModel, list[ManeuverRecord], NDArray[np.float64]]:
-    """The build-up's +qs mode1 model (compiled), the turbulent records flown by the truth
-    (``seeds`` as :func:`campaign`; None: the docs records) and the true θ [file units]."""
+    """The build-up's +qs mode1 model (``final``: its last step, all four modes dynamic, the
+    truth's structure; compiled), the turbulent records flown by the truth (``seeds`` as
+    :func:`campaign`; None: the docs records) and the true θ [file units]."""
     aircraft = catalog.load("waszak-schmidt")
     truth_system = build_system(aircraft)
     truth = read_derivatives(truth_system, PARAMETERS)
@@ -122,7 +127,11 @@ def turbulent_step(
         if seeds is None
         else campaign(truth_system, point, True, seeds)
     )
-    selection = ModeSelection(ModeTreatment.OFF, {"mode1": ModeTreatment.QUASI_STATIC})
+    selection = (
+        ModeSelection(ModeTreatment.DYNAMIC)
+        if final
+        else ModeSelection(ModeTreatment.OFF, {"mode1": ModeTreatment.QUASI_STATIC})
+    )
     system = build_system(aircraft, None, selection)
     model = AircraftModel(
         system, trim(system, CONDITION).point, PARAMETERS, ("elevator",), OUTPUTS, compiled=True
@@ -204,12 +213,42 @@ def main() -> None:
         )
         print(f"\n## {label}\n\n{estimate_table(results[label], truth)}\n")
         print(results[label].table() + "\n")
+    # the turbulent records through the whole build-up by filter error, started from the
+    # rigid output-error estimate (output error first, then filter error)
+    gusty_records = runs["light turbulence"][0]
+    filtered = mode_buildup(
+        aircraft,
+        None,
+        CONDITION,
+        gusty_records,
+        PARAMETERS,
+        MODES,
+        inputs=("elevator",),
+        outputs=OUTPUTS,
+        dynamic=MODES,
+        start=results["light turbulence"].steps[0].estimate,
+        max_iterations=15,
+        compiled=True,
+        process_noise_inputs=("gust_u", "gust_w"),
+        shared_intensity=True,
+        progress=progress,
+    )
+    print(f"\n## light turbulence, filter error\n\n{estimate_table(filtered, truth)}\n")
+    print(filtered.table() + "\n")
     title = "Waszak–Schmidt, 150 m/s at 3000 m, 3-2-1-1 + doublet"
     calm, gusty = results["calm"], results["light turbulence"]
     save_figure(parameter_evolution(calm, truth, title=title), FIGURES / "buildup_evolution")
     save_figure(
         parameter_evolution(gusty, truth, title=f"{title}, light turbulence (unmeasured)"),
         FIGURES / "buildup_turbulence_evolution",
+    )
+    save_figure(
+        parameter_evolution(
+            filtered,
+            truth,
+            title="Waszak–Schmidt, 150 m/s at 3000 m, light turbulence: filter error",
+        ),
+        FIGURES / "buildup_turbulence_filter_evolution",
     )
     save_figure(
         residual_figure(calm, title=f"{title}: residuals", units=UNITS),

@@ -3,13 +3,14 @@
 Run: ``OPENBLAS_NUM_THREADS=1 python docs/examples/nonlinear_filter_error_figures.py`` (a few
 seconds): it plots from ``docs/examples/data/nonlinear_filter_error_seed000.json`` and writes
 ``docs/figures/filter_error_buildup_estimates`` and ``filter_error_buildup_innovations``
-(PNG and SVG). The fits behind the JSON take about 75 s (compiled predictor, load 2), so
-they are run on request: ``... nonlinear_filter_error_figures.py --fit`` flies the campaign of
+(PNG and SVG). The fits behind the JSON take about a minute (compiled predictor), so they are
+run on request: ``... nonlinear_filter_error_figures.py --fit`` flies the campaign of
 ``mode_buildup_figures.py`` in light Dryden turbulence, fits the +qs mode1 model by output
-error and by filter error with the Dryden forming-filter states
-(``estimate_filter_error_nonlinear(gusts=GustShaping.dryden(V, h))``, started from the
-output-error estimate) and writes the JSON (estimates, bounds, σ̂, and the 3-2-1-1's
-measured outputs, one-step predictions and innovations).
+error and by filter error with the Dryden forming-filter states and one shared gust
+intensity (``estimate_filter_error_nonlinear(gusts=GustShaping.dryden(V, h),
+shared_intensity=True)``, started from the output-error estimate), does the same for the
+build-up's final step (all four modes dynamic), and writes the JSON (estimates, bounds, σ̂,
+and the +qs mode1 fit's 3-2-1-1: measured outputs, one-step predictions and innovations).
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from typing import Any
 
 import numpy as np
 
+from flexflight.identify.time_domain.filter_error import FilterErrorResult
 from flexflight.report.canvas import new_figure
 from flexflight.report.plots import save_figure
 
@@ -41,25 +43,8 @@ def fit() -> dict[str, Any]:
         turbulent_step,
     )
 
-    begin = time.perf_counter()
-    model, records, truth = turbulent_step()
-    oe, fe = fit_turbulent_step(
-        model,
-        records,
-        progress=lambda i, j: print(f"filter error iteration {i}: J = {j:.2f}", flush=True),
-    )
-    oe.require_converged()
-    shown = records[0]
-    return {
-        "case": "seed 000 campaign in light Dryden turbulence, +qs mode1 step",
-        "parameters": list(PARAMETERS),
-        "truth": truth.tolist(),
-        "output_error": {
-            "estimate": oe.estimate.tolist(),
-            "cramer_rao": oe.cramer_rao.tolist(),
-            "cramer_rao_corrected": oe.cramer_rao_corrected.tolist(),
-        },
-        "filter_error": {
+    def summary(fe: FilterErrorResult) -> dict[str, Any]:
+        return {
             "estimate": fe.estimate.tolist(),
             "cramer_rao": fe.cramer_rao.tolist(),
             "cramer_rao_corrected": fe.cramer_rao_corrected.tolist(),
@@ -70,7 +55,29 @@ def fit() -> dict[str, Any]:
             "iterations": fe.iterations,
             "converged": fe.converged,
             "message": fe.message,
+        }
+
+    def iteration(i: int, cost: float) -> None:
+        print(f"filter error iteration {i}: J = {cost:.2f}", flush=True)
+
+    begin = time.perf_counter()
+    model, records, truth = turbulent_step()
+    oe, fe = fit_turbulent_step(model, records, progress=iteration)
+    oe.require_converged()
+    final_model, final_records, _ = turbulent_step(final=True)
+    _, final = fit_turbulent_step(final_model, final_records, progress=iteration)
+    shown = records[0]
+    return {
+        "case": "seed 000 campaign in light Dryden turbulence",
+        "parameters": list(PARAMETERS),
+        "truth": truth.tolist(),
+        "output_error": {
+            "estimate": oe.estimate.tolist(),
+            "cramer_rao": oe.cramer_rao.tolist(),
+            "cramer_rao_corrected": oe.cramer_rao_corrected.tolist(),
         },
+        "filter_error": summary(fe),
+        "final_filter_error": summary(final),
         "maneuver": shown.name,
         "outputs": list(fe.fitted_outputs),
         "times": shown.times.tolist(),
@@ -91,12 +98,13 @@ def plot(data: dict[str, Any]) -> None:
     """The two figures of the docs section from the saved fit."""
     truth = np.array(data["truth"])
     names = data["parameters"]
-    fig = new_figure(9.0, 3.2)
+    fig = new_figure(9.0, 3.4)
     axes = fig.subplots(1, len(names))
     for i, (ax, name) in enumerate(zip(axes, names, strict=True)):
         for x, key, color, label in (
-            (0, "output_error", "tab:red", "output error"),
-            (1, "filter_error", "tab:blue", "filter error"),
+            (0, "output_error", "tab:red", "output error, +qs mode1"),
+            (1, "filter_error", "tab:blue", "filter error, +qs mode1"),
+            (2, "final_filter_error", "tab:green", "filter error, all modes dynamic"),
         ):
             value, bound = data[key]["estimate"][i], data[key]["cramer_rao"][i]
             ax.errorbar(x, value, yerr=2.0 * bound, fmt="o", color=color, capsize=4, label=label)
@@ -110,11 +118,12 @@ def plot(data: dict[str, Any]) -> None:
                 bbox={"fc": "white", "ec": "none", "alpha": 0.8},
             )
         ax.axhline(truth[i], color="k", ls="--", lw=0.8, label="truth")
-        ax.set_xlim(-0.6, 1.6)
-        ax.set_xticks([0, 1], ["OE", "FE"])
+        ax.set_xlim(-0.6, 2.6)
+        ax.set_xticks([0, 1, 2], ["OE", "FE", "FE final"])
         ax.set_title(LABELS.get(name, name))
         ax.margins(y=0.25)
-    axes[0].legend(loc="lower left", fontsize=7)
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncol=4, fontsize=7)
     fig.suptitle(f"{data['case']}: estimates ± 2 CR bounds", fontsize=10)
     save_figure(fig, FIGURES / "filter_error_buildup_estimates")
 
@@ -147,7 +156,7 @@ def plot(data: dict[str, Any]) -> None:
     axes[0][1].legend(loc="upper right", fontsize=7)
     axes[-1][0].set_xlabel("time [s]")
     axes[-1][1].set_xlabel("time [s]")
-    fig.suptitle(f"{data['case']}, maneuver {data['maneuver']}", fontsize=10)
+    fig.suptitle(f"{data['case']}, +qs mode1 step, maneuver {data['maneuver']}", fontsize=10)
     save_figure(fig, FIGURES / "filter_error_buildup_innovations")
 
 

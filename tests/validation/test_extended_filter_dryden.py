@@ -4,45 +4,39 @@ Case: seed 000 (``shared/seeds/000_*.txt``, §III.E, the build-up of a flexible 
 flight data) as flown by ``docs/examples/mode_buildup_figures.py``: the flexible
 Waszak–Schmidt aircraft at 150 m/s, 3000 m, a 3-2-1-1 and a doublet of 6 s each at 50 Hz,
 light MIL-HDBK-1797 Dryden turbulence in u and w (unmeasured, σ = 0.335 m/s, L_u = 533 m,
-L_w = 267 m), sensor noise on q, θ, n_z, α. The step tested is the build-up's +qs mode1 (the
-model that is right in calm air: there its output-error estimates are within 2.3 bounds,
-``docs/flexible-identification.md``); in turbulence output error is −11.5 … +13.6 bounds off.
+L_w = 267 m), sensor noise on q, θ, n_z, α. Two steps of the build-up: +qs mode1 (modes 2–4
+off; in calm air its output-error estimates are within 1.6 bounds) and the final step (all
+four modes dynamic, the truth's own structure). In turbulence output error is −2.1 … +12.8
+bounds off at +qs mode1.
 
-Method: ``estimate_filter_error_nonlinear(gusts=GustShaping.dryden(V, h))`` (Jategaonkar
-2015 ch. 5; Maine & Iliff RP-1168): the forming-filter states in the predictor, the gust
-intensities estimated, R relaxed from the innovations, started from the step's output-error
-estimate as the build-up does.
-
-Data: the turbulence draws from its own random stream (seeds 101, 102; the sensor noise keeps
-1, 2). Before, both were seeded with the same integer and the u gust's driving noise *was* the
-sensor noise; on those records the filter error left CZα −2.82 bounds off and σ̂_u at
-0.41 m/s, and with the truth flown in the fitted +qs mode1 structure itself CZα was −4.19 off
-(σ̂_u 0.14 m/s): the measurements point to the correlated noises, not to the unmodelled
-dynamic modes (docs/flexible-identification.md, "What kept CZα outside 2 bounds before").
+Method: ``estimate_filter_error_nonlinear(gusts=GustShaping.dryden(V, h),
+shared_intensity=True)`` (Jategaonkar 2015 ch. 5; Maine & Iliff RP-1168): the forming-filter
+states in the predictor, one gust intensity for u and w (MIL-HDBK-1797: above 2000 ft the
+turbulence is isotropic, σ_u = σ_w), R relaxed from the innovations, started from the step's
+output-error estimate as the build-up does. With σ_u and σ_w estimated separately, σ̂_u fell
+to the stationary point 0 in 3 of 8 hand-run realizations of a matched rigid case, CZα then
+up to −5.7 bounds off (docs/flexible-identification.md, "One gust intensity").
 
 Tolerance: issue 16 asks each of CZα, Cmα, Cmq, Cmδe within 2 Cramér–Rao bounds of the
-truth. Measured on these records with the compiled predictor (the numpy predictor gave the
-same estimates to 0.002 bounds, the iteration's tolerance): converged in 15 iterations,
-−1.72, −2.03, −1.15, −0.48 conventional bounds off; σ̂ 0.343 ± 0.073 and 0.325 ± 0.029 m/s
-against 0.335 m/s; output error −2.2, −11.3, +5.5, +13.6. **The acceptance is not met for
-Cmα**, by 0.03 bounds. What is asserted comes from the Monte Carlo over 80 independent
-realizations of this case (``docs/examples/nonlinear_filter_error_montecarlo.py``, 72
-converged; ``docs/flexible-identification.md``), not from this realization:
+truth on this case. Measured on these records (compiled predictor), conventional bounds:
++qs mode1 −1.76, −2.37, −1.85, −1.08 (8 iterations), final step −1.32, −2.25, −1.83, −1.76
+(7 iterations); σ̂ 0.327 ± 0.027 and 0.314 ± 0.026 m/s against 0.335 m/s. **Cmα is outside
+the 2 bounds asked for** on this realization, at both steps. What is asserted comes from
+the Monte Carlo over 60 independent realizations of each step
+(``docs/examples/nonlinear_filter_error_montecarlo.py [--step final]``, all 120 converged),
+not from this realization:
 
-* the coloured-innovation (Morelli–Klein) bound is used: its 2-bound coverage was equal to
-  or above the conventional one's for every unknown (by at most one realization in 72);
-* all four within 3 corrected bounds (all four were in 92 % of the realizations; within 2
-  only in 56 %, because Cmδe is biased by +1.3 bounds and Cmq by +0.9);
-* σ̂ of both gusts within 2 corrected bounds of the simulated intensity (each in 88 % and
-  90 % of the realizations, both in 79 %);
-* the largest |bias| below half the output error's (94 % of the realizations);
-* convergence (72 of 80).
+* the final step is unbiased: mean (θ̂ − θ)/CR +0.01, +0.08, +0.13, +0.10 (standard errors
+  0.13–0.15), standard deviations 0.97–1.15; all four within 2 bounds together in 87 % of
+  the realizations, within 3 in 97 % (98 % with the coloured-innovation bound). Seed 000's
+  Cmα is lower than all but one of the 60 at either step;
+* at +qs mode1 the missing dynamics leave Cmδe +0.77 ± 0.15 and CZα −0.51 ± 0.14 off; all
+  four within 2 bounds together in 72 %, within 3 in 93 % (98 % coloured-innovation);
+* so: all four within 3 coloured-innovation (Morelli–Klein) bounds at both steps; σ̂ within
+  2 corrected bounds of the simulated intensity (93 % and 92 % of the realizations); the
+  largest |bias| below half the output error's (98 % at each step); convergence (120 of 120).
 
-With the coloured-innovation bounds this realization is −1.57, −2.04, −1.21, −0.50 bounds
-off, σ̂ 0.343 ± 0.082 and 0.325 ± 0.029 m/s.
-
-Run time: 35.5 s under pytest at load 1.8 on the 2-core machine with the compiled predictor
-(it was 822 s with the numpy one), so it runs in the normal suite.
+Run time: 21–23 s per step under pytest -n 2 on the 2-core machine (compiled predictor).
 """
 
 from __future__ import annotations
@@ -58,8 +52,9 @@ from flexflight.core.turbulence import turbulence_parameters
 EXAMPLES = Path(__file__).parents[2] / "docs" / "examples"
 
 
-@pytest.mark.slow  # about 36 s on the loaded 2-core machine
-def test_dryden_filter_error_on_the_turbulent_buildup_as_its_monte_carlo() -> None:
+@pytest.mark.slow  # 21–23 s per step on the 2-core machine
+@pytest.mark.parametrize("final", [False, True], ids=["qs-mode1", "final-step"])
+def test_dryden_filter_error_on_the_turbulent_buildup_as_its_monte_carlo(final: bool) -> None:
     sys.path.insert(0, str(EXAMPLES))
     from mode_buildup_figures import (  # type: ignore[import-not-found]
         ALTITUDE,
@@ -68,13 +63,14 @@ def test_dryden_filter_error_on_the_turbulent_buildup_as_its_monte_carlo() -> No
         turbulent_step,
     )
 
-    model, records, values = turbulent_step()
+    model, records, values = turbulent_step(final=final)
     oe, fe = fit_turbulent_step(model, records)
     off = (fe.estimate - values) / fe.cramer_rao_corrected
     reached = dict(zip(PARAMETERS, off.round(2), strict=True))
     assert fe.converged, fe.message
     assert np.all(np.abs(off) < 3.0), reached
     intensity = turbulence_parameters(ALTITUDE, "light", "dryden")[0][[0, 2]]  # σ_u, σ_w [m/s]
+    assert fe.process_noise[0] == fe.process_noise[1]  # one shared intensity
     sigma_off = (fe.process_noise - intensity) / fe.process_noise_cramer_rao_corrected
     assert np.all(np.abs(sigma_off) < 2.0), sigma_off
     assert np.max(np.abs(off)) < 0.5 * np.max(np.abs((oe.estimate - values) / oe.cramer_rao))
