@@ -2,13 +2,14 @@
 
 Case: seed 000's turbulent build-up step (+qs mode1, ``docs/examples/mode_buildup_figures.py``
 ``campaign(gusts=True)``: two 6 s maneuvers at 50 Hz), Dryden forming-filter states
-(``estimate_filter_error_nonlinear(gusts=GustShaping.dryden(V, h))``). The same
+(``estimate_filter_error_nonlinear(gusts=GustShaping.dryden(V, h), shared_intensity=True)``,
+the fit of the docs). The same
 :class:`~flexflight.identify.time_domain.extended_filter.AircraftDynamics` with the model's
 ``compiled`` flag on (per sample, one ``rk4_outputs_compiled`` call of one block of up to 16
 SIMD lanes per distinct θ row) and off (the numpy RK4 batched over the rows), in one process:
 
-* **one innovations pass**: the 35-row sensitivity batch of one maneuver (nominal, ± each of
-  4 θ, 2 σ, 7 initial states and 4 biases; 9 distinct θ), its linearization and the
+* **one innovations pass**: the 33-row sensitivity batch of one maneuver (nominal, ± each of
+  4 θ, 1 σ, 7 initial states and 4 biases; 9 distinct θ), its linearization and the
   filter over 301 samples, with a fixed gain;
 * **a fit**: output error from the model's values, then the filter error from that
   estimate, run to convergence with the compiled predictor (at most 15 iterations), and
@@ -65,15 +66,21 @@ def dynamics(model: AircraftModel, records: list[ManeuverRecord]) -> AircraftDyn
     return AircraftDynamics(model, problem, NOISE, GUSTS)
 
 
+LOCAL = len(PARAMETERS) + 1 + 7 + len(OUTPUTS)
+"""Unknowns of one maneuver: θ, the shared σ, the free initial (4 rigid, 3 gust) states, biases."""
+ROWS = 1 + 2 * LOCAL
+
+
 def one_pass(predictor: AircraftDynamics, model: AircraftModel) -> tuple[float, np.ndarray]:
-    """Wall time [s] and innovations of one 35-row pass of the first maneuver."""
-    theta = np.tile(model.start, (35, 1))
+    """Wall time [s] and innovations of one sensitivity pass (ROWS rows) of the first
+    maneuver."""
+    theta = np.tile(model.start, (ROWS, 1))
     for j in range(len(PARAMETERS)):  # the ± rows of θ; the others share the nominal θ
         theta[1 + j, j] *= 1 + 1e-5
-        theta[18 + j, j] *= 1 - 1e-5
-    initial = np.zeros((35, 7))
-    bias = np.zeros((35, len(OUTPUTS)))
-    gain = np.random.default_rng(1).normal(0.0, 0.01, (35, 7, len(OUTPUTS)))
+        theta[1 + LOCAL + j, j] *= 1 - 1e-5
+    initial = np.zeros((ROWS, 7))
+    bias = np.zeros((ROWS, len(OUTPUTS)))
+    gain = np.random.default_rng(1).normal(0.0, 0.01, (ROWS, 7, len(OUTPUTS)))
     begin = time.perf_counter()
     nu = predictor.innovations(0, theta, initial, bias, lambda lin: gain)
     return time.perf_counter() - begin, nu
@@ -86,7 +93,7 @@ def fit(
     begin = time.perf_counter()
     result = estimate_filter_error_nonlinear(
         model, records, start, process_noise_inputs=NOISE, gusts=GUSTS,
-        max_iterations=iterations,
+        shared_intensity=True, max_iterations=iterations,
     )  # fmt: skip
     return time.perf_counter() - begin, result
 
@@ -117,7 +124,8 @@ def main(argv: list[str] | None = None) -> int:
         "",
         *machine_lines(),
         "",
-        "Seed 000's turbulent +qs mode1 step, Dryden gust states, 2 × 301 samples; "
+        "Seed 000's turbulent +qs mode1 step, Dryden gust states, one shared gust intensity, "
+        "2 × 301 samples; "
         "`AircraftDynamics` with `AircraftModel(compiled=True)` (per sample, one "
         "`rk4_outputs_compiled` call of one SIMD block per distinct θ row) against "
         "`compiled=False` (numpy RK4 batched over the rows), same process, one run each. "
@@ -126,7 +134,7 @@ def main(argv: list[str] | None = None) -> int:
         "",
         "| what | numpy [s] | compiled [s] | ratio |",
         "|---|---:|---:|---:|",
-        f"| one innovations pass: 35 rows (9 distinct θ), linearization + 301 samples | "
+        f"| one innovations pass: {ROWS} rows (9 distinct θ), linearization + 301 samples | "
         f"{t_plain:.2f} | {t_fast:.3f} | {t_plain / t_fast:.1f} |",
         f"| filter-error fit capped at {args.iterations} iterations (same steps) | "
         f"{t_cap_plain:.1f} | {t_cap_fast:.1f} | {t_cap_plain / t_cap_fast:.1f} |",
