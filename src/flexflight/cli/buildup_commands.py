@@ -184,6 +184,10 @@ def _summary(result: BuildupResult) -> dict[str, Any]:
                     name: {"value": step.estimate[name], "cramer_rao": step.cramer_rao[name]}
                     for name in result.parameter_names
                 },
+                "process_noise": {
+                    name: {"sigma": sigma, "cramer_rao": bound}
+                    for name, (sigma, bound) in step.process_noise.items()
+                },
             }
             for step in result.steps
         ],
@@ -194,14 +198,11 @@ def _section(result: BuildupResult, plots: bool) -> Section:
     from flexflight.report.html import Section, Table
 
     rows = [
-        (
-            step.label,
-            f"{step.cost:.2f}",
-            *(f"{step.estimate[n]:.4g} ± {step.cramer_rao[n]:.2g}" for n in result.parameter_names),
-        )
+        (step.label, f"{step.cost:.2f}", *step.estimate_cells(result.parameter_names))
         for step in result.steps
     ]
-    table = Table(("step", "cost J", *result.parameter_names), rows)
+    noise = (f"σ {n}" for n in result.steps[0].process_noise)
+    table = Table(("step", "cost J", *result.parameter_names, *noise), rows)
     figures = []
     if plots:
         from flexflight.report.buildup_plots import parameter_evolution, residual_figure

@@ -45,6 +45,31 @@ def test_buildup_runs_the_steps_and_writes_figures(tmp_path):
     assert bad.exit_code != 0 and "mode9" in str(bad.exception)
 
 
+def test_buildup_filter_error_reports_the_gust_intensity(tmp_path):
+    """--process-noise gust_u,gust_w with the Dryden model: one shared σ (equal for both gusts,
+    with its bound) in the JSON summary of every step, and a σ column in the report's table."""
+    system = build_system(catalog.load("waszak-schmidt"))
+    point = trim(system, TrimCondition.level(speed=150.0, altitude=3000.0))
+    times = np.arange(0.0, 2.0 + 0.01, 0.02)
+    command = doublet(times, np.radians(1.5), 0.5, 0.5)
+    history = simulate(system, point, 2.0, {"elevator": command}, method=RK4(0.02), limits=False)
+    noise = np.random.default_rng(4).normal(0.0, 1e-4, (times.size, 2))
+    log = tmp_path / "ws.csv"
+    frame = {"time": history.times, "elevator": command}
+    frame |= {name: history.signal(name) + noise[:, i] for i, name in enumerate(("q", "nz"))}
+    pd.DataFrame(frame).to_csv(log, index=False)
+    arguments = ["buildup", "waszak-schmidt", str(log), "--input", "elevator", "--output",
+                 "q,nz", "--parameters", "Cm:alpha", "--modes", "mode1", "--speed", "150",
+                 "--altitude", "3000", "--process-noise", "gust_u,gust_w"]  # fmt: skip
+    report = tmp_path / "buildup.html"
+    result = runner.invoke(app, [*arguments, "--json", "--out", str(report)])
+    assert result.exit_code == 0, result.output
+    for step in json.loads(result.stdout)["steps"]:
+        sigma = step["process_noise"]
+        assert sigma["gust_u"] == sigma["gust_w"] and sigma["gust_u"]["cramer_rao"] > 0
+    assert "σ gust_u" in report.read_text(encoding="utf-8")
+
+
 def test_buildup_process_noise_must_be_an_unmeasured_system_input(tmp_path):
     times = np.arange(0.0, 1.0 + 0.01, 0.02)
     log = tmp_path / "ws.csv"

@@ -91,6 +91,25 @@ class BuildupStep:
             return self.result.fitted_outputs
         return self.result.output_names
 
+    def estimate_cells(self, names: Sequence[str]) -> list[str]:
+        """``value ± bound`` of the derivatives ``names``, then of each process-noise σ̂."""
+        cells = [f"{self.estimate[n]:.4g} ± {self.cramer_rao[n]:.2g}" for n in names]
+        return cells + [f"{v:.3g} ± {b:.2g}" for v, b in self.process_noise.values()]
+
+    @property
+    def process_noise(self) -> Mapping[str, tuple[float, float]]:
+        """Process-noise input → (σ̂, its Cramér–Rao bound) [input units; the rms gust, m/s]
+        of a filter-error step; empty for output error."""
+        if not isinstance(self.result, FilterErrorResult):
+            return {}
+        fe = self.result
+        return {
+            name: (float(sigma), float(bound))
+            for name, sigma, bound in zip(
+                fe.process_noise_inputs, fe.process_noise, fe.process_noise_cramer_rao, strict=True
+            )
+        }
+
     @property
     def residuals(self) -> Mapping[str, FloatArray]:
         """Maneuver → measured − simulated (n_t, n_y) (filter error: the innovations,
@@ -123,18 +142,21 @@ class BuildupResult:
         return values, bounds
 
     def table(self) -> str:
-        """Markdown table: one row per step with the cost, the TIC per fitted output and each
-        estimated derivative as ``value ± Cramér–Rao bound`` (file convention)."""
+        """Markdown table: one row per step with the cost, the TIC per fitted output, each
+        estimated derivative as ``value ± Cramér–Rao bound`` (file convention) and, for
+        filter error, each process-noise σ̂ ± bound."""
         names = self.parameter_names
+        noise = [f"σ {n}" for n in self.steps[0].process_noise]
         header = (
             "| step | cost J | "
-            + " | ".join([*(f"TIC {o}" for o in self.fitted_outputs), *names])
+            + " | ".join([*(f"TIC {o}" for o in self.fitted_outputs), *names, *noise])
             + " |"
         )
-        lines = [header, "|---|---:|" + "---:|" * (len(self.fitted_outputs) + len(names))]
+        columns = len(self.fitted_outputs) + len(names) + len(noise)
+        lines = [header, "|---|---:|" + "---:|" * columns]
         for step in self.steps:
             cells = [f"{step.theil[o]:.4f}" for o in self.fitted_outputs]
-            cells += [f"{step.estimate[n]:.4g} ± {step.cramer_rao[n]:.2g}" for n in names]
+            cells += step.estimate_cells(names)
             lines.append(f"| {step.label} | {step.cost:.2f} | " + " | ".join(cells) + " |")
         return "\n".join(lines)
 
