@@ -718,6 +718,11 @@ def _without(record: ManeuverRecord, columns: Sequence[int]) -> ManeuverRecord:
     return dataclasses.replace(record, inputs=inputs)
 
 
+NULL_INTENSITY = 0.1
+"""|σ̂| below this fraction of its Cramér–Rao bound is reported as σ = 0 (the cost is even in
+σ, so zero is a stationary point where the iteration can stop)."""
+
+
 def _intensity_map(
     noise: tuple[str, ...], shared: Mapping[str, float] | None
 ) -> tuple[FloatArray, list[str]]:
@@ -838,6 +843,23 @@ def _result(
                 f"; R held at its positivity floor for {list(objective.constrained)}"
                 if objective.constrained
                 else ""
-            ),
+            )
+            + _null_intensities(names[n_theta:n_model], p[n_theta:n_model], sigma[n_theta:n_model]),
         ),
+    )
+
+
+def _null_intensities(names: Sequence[str], sigma: FloatArray, bounds: FloatArray) -> str:
+    """A message part naming the estimated intensities at the stationary point σ = 0 of J
+    (|σ̂| below a tenth of its bound: the records hold no information on them), or ''."""
+    null = [
+        f"{name} = {abs(value):.3g} ± {bound:.2g}"
+        for name, value, bound in zip(names, sigma, bounds, strict=True)
+        if abs(value) < NULL_INTENSITY * bound
+    ]
+    if not null:
+        return ""
+    return (
+        f"; {', '.join(null)} at the stationary point σ = 0 (no information on it in the "
+        "records; calm air, or for gusts of known relative intensity shared_intensity)"
     )

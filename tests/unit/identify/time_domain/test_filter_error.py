@@ -74,6 +74,9 @@ def test_without_turbulence_the_estimate_tends_to_output_error() -> None:
         assert fe.converged, fe.message
         np.testing.assert_array_less(np.abs(fe.estimate - oe.estimate), 1.5 * oe.cramer_rao)
         assert fe.process_noise[0] < 2e-3
+        # measured: σ̂ 3.1e-5 ± 0.023 (seed 3, named) and 8.2e-4 ± 8.6e-4 (seed 5, not)
+        named = "sigma[ag] = " in fe.message and "at the stationary point σ = 0" in fe.message
+        assert named == (fe.process_noise[0] < 0.1 * fe.process_noise_cramer_rao[0])
 
 
 def _riccati_by_recursion(phi, c, q, r, s):  # type: ignore[no-untyped-def]
@@ -213,7 +216,7 @@ def test_a_shared_intensity_is_a_reparameterization() -> None:
     """One input carrying twice the shared σ: the ML estimate is invariant under σ = 2 σ_s,
     so θ̂, the input's σ̂ and its bound equal those of the free σ (to the iteration's
     tolerance, 0.01 bounds)."""
-    records = [gust_record(1), gust_record(2, name="m2")]
+    records = [gust_record(1, gust=0.02), gust_record(2, gust=0.02, name="m2")]
     free = estimate_filter_error(gust_structure(), records, process_noise_inputs=["ag"])
     shared = estimate_filter_error(
         gust_structure(), records, process_noise_inputs=["ag"], shared_intensity={"ag": 2.0}
