@@ -665,7 +665,7 @@ def run_filter_error(
     theta0
         Start θ [parameter units], (n_θ,).
     noise
-        Names of the process-noise inputs (σ order).
+        Names of the process-noise inputs (the order of ``process_noise``).
     process_noise_start
         σ0, or None for the default of :func:`estimate_filter_error`.
     method, max_iterations, tolerance, progress, shared_intensity

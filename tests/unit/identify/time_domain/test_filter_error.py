@@ -67,16 +67,17 @@ def test_without_turbulence_the_estimate_tends_to_output_error() -> None:
     bound (seed 3) or 0.18 (seed 5) from the output-error optimum; 1.5 bounds is that
     measurement with margin, and σ̂ below 2·10⁻³ rad is a tenth of the test gust.
     """
-    for seed in (3, 5):
+    # the message names σ̂ at the stationary point when below a tenth of its bound: measured
+    # 3.1e-5 ± 0.023 (seed 3) and 8.2e-4 ± 8.6e-4 (seed 5)
+    for seed, named in ((3, True), (5, False)):
         records = [gust_record(seed)]
         oe = estimate_output_error(LinearStructureModel(gust_structure()), records)
         fe = estimate_filter_error(gust_structure(), records, process_noise_inputs=["ag"])
         assert fe.converged, fe.message
         np.testing.assert_array_less(np.abs(fe.estimate - oe.estimate), 1.5 * oe.cramer_rao)
         assert fe.process_noise[0] < 2e-3
-        # measured: σ̂ 3.1e-5 ± 0.023 (seed 3, named) and 8.2e-4 ± 8.6e-4 (seed 5, not)
-        named = "sigma[ag] = " in fe.message and "at the stationary point σ = 0" in fe.message
-        assert named == (fe.process_noise[0] < 0.1 * fe.process_noise_cramer_rao[0])
+        assert ("sigma[ag] = " in fe.message) == named, fe.message
+        assert ("at the stationary point σ = 0" in fe.message) == named
 
 
 def _riccati_by_recursion(phi, c, q, r, s):  # type: ignore[no-untyped-def]
