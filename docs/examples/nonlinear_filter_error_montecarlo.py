@@ -20,7 +20,7 @@ output error's with its conventional and corrected bounds, iterations and conver
 Run: ``OPENBLAS_NUM_THREADS=1 python docs/examples/nonlinear_filter_error_montecarlo.py
 [--step qs1|final]`` (a few seconds) plots ``docs/figures/filter_error_montecarlo[_final]``
 from ``docs/examples/data/nonlinear_filter_error_montecarlo[_final].json`` and prints the
-table. ``--fit N [--workers 2]`` fits realizations 0 … N−1 that the JSON lacks (25–60 s each
+table. ``--fit N [--workers 2]`` fits realizations 0 … N−1 that the JSON lacks (19–46 s each
 with two workers on the two cores) and rewrites it after each one.
 """
 
