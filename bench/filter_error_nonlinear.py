@@ -32,7 +32,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
-from report_sections import machine_lines, write_section
+from report_sections import machine_lines, publish
 
 from flexflight.identify.structures.aircraft_model import AircraftModel
 from flexflight.identify.structures.parameterized_model import ManeuverRecord
@@ -148,9 +148,7 @@ def main(argv: list[str] | None = None) -> int:
         f"{os.getloadavg()[0]:.2f} (other work on the 2 cores when above about 1).",
     ]
     report = "\n".join(lines)
-    print(report)
-    if args.write is not None:
-        write_section(args.write, "filter-error-nonlinear", report)
+    publish(report, args.write, "filter-error-nonlinear")
     return 0 if difference < 1e-3 and agreement < 1e-9 else 1
 
 

@@ -29,7 +29,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from report_sections import machine_lines, write_section
+from report_sections import machine_lines, publish
 
 ALTITUDE = 305.0  # [m]
 LOW, HIGH = 15.0, 40.0  # [m/s]
@@ -118,9 +118,7 @@ def main(argv: list[str] | None = None) -> int:
         f"{os.getloadavg()[0]:.2f} (other work on the machine when above about 1).",
     ]
     report = "\n".join(lines)
-    print(report)
-    if args.write is not None:
-        write_section(args.write, "flutter-sweep", report)
+    publish(report, args.write, "flutter-sweep")
     return 0
 
 

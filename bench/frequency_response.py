@@ -29,7 +29,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from report_sections import machine_lines, write_section
+from report_sections import machine_lines, publish
 from scipy import signal
 
 RECORDS, DURATION, DT = 10, 120.0, 0.02  # [-, s, s]
@@ -155,9 +155,7 @@ def main(argv: list[str] | None = None) -> int:
         "above about 1).",
     ]
     report = "\n".join(lines)
-    print(report)
-    if args.write is not None:
-        write_section(args.write, "frequency-response", report)
+    publish(report, args.write, "frequency-response")
     return 0
 
 

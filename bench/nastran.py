@@ -28,7 +28,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from report_sections import machine_lines, write_section
+from report_sections import machine_lines, publish
 
 from flexflight.analysis.stability.panel_flutter import panel_pk_analysis
 from flexflight.compose.fem import solve_modes
@@ -134,9 +134,7 @@ def main() -> None:
                       "The flutter time is almost all panelaero's doublet-lattice kernel "
                       "(calc_Qjjs: 99 % under cProfile) at the 14 nonzero MKAERO k, the same "
                       "in both paths.", "", *rows])  # fmt: skip
-    print(body)
-    if args.write is not None:
-        write_section(args.write, "nastran", body)
+    publish(body, args.write, "nastran")
 
 
 if __name__ == "__main__":

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from report_sections import machine_lines, write_section
+from report_sections import machine_lines, publish
 from scipy import signal
 
 from flexflight.identify.structures.linear_structure import LinearStructure, Parameter
@@ -190,9 +190,7 @@ def main(argv: list[str] | None = None) -> int:
         f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS', 'unset')}.",
     ]
     report = "\n".join(lines)
-    print(report)
-    if args.write is not None:
-        write_section(args.write, "output-error", report)
+    publish(report, args.write, "output-error")
     return 0 if difference < 1e-2 else 1
 
 

@@ -31,7 +31,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
-from report_sections import machine_lines, write_section
+from report_sections import machine_lines, publish
 
 from flexflight.identify.structures.nonlinear_model import NonlinearModel
 from flexflight.identify.structures.nonlinear_model_file import load_nonlinear_model
@@ -189,9 +189,7 @@ def main(argv: list[str] | None = None) -> int:
         f"{os.getloadavg()[0]:.2f} (other work on the machine when above about 1).",
     ]
     report = "\n".join(lines)
-    print(report)
-    if args.write is not None:
-        write_section(args.write, "output-error-model-file", report)
+    publish(report, args.write, "output-error-model-file")
     return 0 if difference < 1e-2 else 1
 
 

@@ -36,7 +36,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
-from report_sections import machine_lines, write_section
+from report_sections import machine_lines, publish
 
 from flexflight import catalog
 from flexflight.analysis.stability.clamped_wing import pk_analysis
@@ -238,9 +238,7 @@ def main() -> None:
         *(f"| `{name}` | {seconds:.2f} |" for name, seconds in profile[:-1]),
     ]
     text = "\n".join(lines)
-    print(text)
-    if args.write is not None:
-        write_section(args.write, "panel-aic", text)
+    publish(text, args.write, "panel-aic")
 
 
 if __name__ == "__main__":

@@ -56,3 +56,10 @@ def write_section(path: Path, name: str, body: str) -> None:
     with tempfile.NamedTemporaryFile("w", dir=path.parent, delete=False, suffix=".tmp") as tmp:
         tmp.write(text if text.endswith("\n") else text + "\n")
     os.replace(tmp.name, path)
+
+
+def publish(body: str, path: Path | None, name: str) -> None:
+    """Print ``body`` and, when ``path`` is given (``--write``), make it section ``name``."""
+    print(body)
+    if path is not None:
+        write_section(path, name, body)
