@@ -111,15 +111,27 @@ def campaign(
     ]
 
 
+def step_model(final: bool = False) -> AircraftModel:
+    """The build-up's +qs mode1 model (``final``: its last step, all four modes dynamic, the
+    truth's structure), compiled."""
+    selection = (
+        ModeSelection(ModeTreatment.DYNAMIC)
+        if final
+        else ModeSelection(ModeTreatment.OFF, {"mode1": ModeTreatment.QUASI_STATIC})
+    )
+    system = build_system(catalog.load("waszak-schmidt"), None, selection)
+    return AircraftModel(
+        system, trim(system, CONDITION).point, PARAMETERS, ("elevator",), OUTPUTS, compiled=True
+    )
+
+
 def turbulent_step(
     seeds: tuple[tuple[int, int], tuple[int, int]] | None = None,
     final: bool = False,
 ) -> tuple[AircraftModel, list[ManeuverRecord], NDArray[np.float64]]:
-    """The build-up's +qs mode1 model (``final``: its last step, all four modes dynamic, the
-    truth's structure; compiled), the turbulent records flown by the truth (``seeds`` as
+    """:func:`step_model`, the turbulent records flown by the truth (``seeds`` as
     :func:`campaign`; None: the docs records) and the true θ [file units]."""
-    aircraft = catalog.load("waszak-schmidt")
-    truth_system = build_system(aircraft)
+    truth_system = build_system(catalog.load("waszak-schmidt"))
     truth = read_derivatives(truth_system, PARAMETERS)
     point = trim(truth_system, CONDITION)
     records = (
@@ -127,16 +139,7 @@ def turbulent_step(
         if seeds is None
         else campaign(truth_system, point, True, seeds)
     )
-    selection = (
-        ModeSelection(ModeTreatment.DYNAMIC)
-        if final
-        else ModeSelection(ModeTreatment.OFF, {"mode1": ModeTreatment.QUASI_STATIC})
-    )
-    system = build_system(aircraft, None, selection)
-    model = AircraftModel(
-        system, trim(system, CONDITION).point, PARAMETERS, ("elevator",), OUTPUTS, compiled=True
-    )
-    return model, records, np.array([truth[n] for n in PARAMETERS])
+    return step_model(final), records, np.array([truth[n] for n in PARAMETERS])
 
 
 def fit_turbulent_step(

@@ -40,6 +40,7 @@ def fit() -> dict[str, Any]:
     from mode_buildup_figures import (  # type: ignore[import-not-found]
         PARAMETERS,
         fit_turbulent_step,
+        step_model,
         turbulent_step,
     )
 
@@ -64,8 +65,7 @@ def fit() -> dict[str, Any]:
     model, records, truth = turbulent_step()
     oe, fe = fit_turbulent_step(model, records, progress=iteration)
     oe.require_converged()
-    final_model, final_records, _ = turbulent_step(final=True)
-    _, final = fit_turbulent_step(final_model, final_records, progress=iteration)
+    _, final = fit_turbulent_step(step_model(final=True), records, progress=iteration)
     shown = records[0]
     return {
         "case": "seed 000 campaign in light Dryden turbulence",
